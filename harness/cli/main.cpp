@@ -1,0 +1,36 @@
+// sheen: headless GLSL shader regression harness and grader.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "util/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sheen: render the course's GLSL shaders headless, check them against a CPU reference"};
+  app.set_version_flag("--version", std::string("sheen ") + SHEEN_VERSION);
+  app.require_subcommand(1);
+  int exit_code = 0;
+  sheen::cli::add_render_command(app, exit_code);
+  sheen::cli::add_assets_command(app, exit_code);
+  sheen::cli::add_diff_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return static_cast<int>(sheen::ExitCode::usage);
+  } catch (const sheen::Error& e) {
+    std::fprintf(stderr, "sheen: %s\n", e.what());
+    return static_cast<int>(e.code());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sheen: internal error: %s\n", e.what());
+    return 70;
+  }
+  return exit_code;
+}
