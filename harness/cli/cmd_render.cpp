@@ -1,0 +1,30 @@
+// sheen render SCENE... : render scenes to PNG or EXR, on the GPU (default)
+// or with the CPU reference.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/render_job.h"
+
+namespace sheen::cli {
+
+void add_render_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RenderJobOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render scenes to PNG (8-bit) or EXR (float) images");
+  cmd->add_option("scenes", options->scene_files, "Scene files (JSON); none renders the default scene");
+  cmd->add_option("-o,--output", options->output,
+                  "Output file (one scene; .png or .exr picks the format) or directory")
+      ->capture_default_str();
+  add_shader_options(*cmd, *options);
+  add_scene_options(*cmd, *options);
+  add_gpu_options(*cmd, *options);
+  cmd->add_option("--renderer", options->renderer, "gpu (EGL + OpenGL) or cpu (the reference)")
+      ->check(CLI::IsMember({"gpu", "cpu"}))
+      ->capture_default_str();
+  cmd->callback([options, &exit_code] { exit_code = run_render_job(*options, std::cout); });
+}
+
+}  // namespace sheen::cli

@@ -1,0 +1,180 @@
+#include "cli/render_job.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+
+#include "cpu/cpu_renderer.h"
+#include "image/image_io.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace sheen::cli {
+namespace fs = std::filesystem;
+
+void add_shader_options(CLI::App& cmd, RenderJobOptions& options) {
+  cmd.add_option("--glsl", options.glsl_dir, "Directory the scenes' shader names are resolved in")
+      ->capture_default_str();
+  cmd.add_option("--vert", options.vertex_file, "Vertex shader file for every scene (instead of the scene's)");
+  cmd.add_option("--frag", options.fragment_file, "Fragment shader file for every scene (instead of the scene's)");
+}
+
+void add_scene_options(CLI::App& cmd, RenderJobOptions& options) {
+  cmd.add_option("--set", options.overrides, "Override a scene key: key.path=value (JSON value or string)");
+  cmd.add_option("--assets", options.assets_dir, "Folder of the course's images (tga/...) for course asset names");
+}
+
+void add_gpu_options(CLI::App& cmd, RenderJobOptions& options) {
+  cmd.add_option("--gpu", options.gpu, "EGL platform: surfaceless, device or device:N")->capture_default_str();
+  cmd.add_flag("--no-cache", options.no_cache,
+               "Rebuild programs and textures for every scene and build every texture (for measurements)");
+}
+
+std::vector<Scene> load_scenes(const RenderJobOptions& options) {
+  std::vector<SceneOverride> overrides;
+  for (const auto& text : options.overrides) overrides.push_back(parse_override(text));
+  std::vector<Scene> scenes;
+  if (options.scene_files.empty()) {
+    Scene scene = default_scene(overrides);
+    if (scene.name.empty()) scene.name = "default";
+    scenes.push_back(std::move(scene));
+  }
+  for (const auto& file : options.scene_files) scenes.push_back(load_scene(file, overrides));
+  return scenes;
+}
+
+ShaderPair shaders_for(const Scene& scene, const RenderJobOptions& options) {
+  const fs::path dir = options.glsl_dir;
+  return {read_shader_file(options.vertex_file.empty() ? dir / scene.vertex_shader : fs::path(options.vertex_file)),
+          read_shader_file(options.fragment_file.empty() ? dir / scene.fragment_shader
+                                                         : fs::path(options.fragment_file))};
+}
+
+AssetOptions asset_options(const RenderJobOptions& options) {
+  AssetOptions a;
+  if (!options.assets_dir.empty()) {
+    if (!fs::is_directory(options.assets_dir))
+      throw Error(ExitCode::usage, fmt::format("--assets {}: not a directory", options.assets_dir));
+    a.assets_dir = options.assets_dir;
+  }
+  return a;
+}
+
+namespace {
+
+const char* extension(OutputFormat format) { return format == OutputFormat::exr ? ".exr" : ".png"; }
+
+bool is_image_file_name(const fs::path& p) { return p.extension() == ".png" || p.extension() == ".exr"; }
+
+// -o FILE for one scene (its extension picks the format), else -o DIR.
+fs::path output_path(const RenderJobOptions& options, Scene& scene, std::size_t scene_count) {
+  const fs::path out = options.output;
+  if (is_image_file_name(out) && !fs::is_directory(out)) {
+    if (scene_count != 1)
+      throw Error(ExitCode::usage, fmt::format("-o {}: a file name takes one scene, got {}", out.string(), scene_count));
+    scene.format = out.extension() == ".exr" ? OutputFormat::exr : OutputFormat::png;
+    return out;
+  }
+  return out / (scene.name + extension(scene.format));
+}
+
+void ensure_parent(const fs::path& file) {
+  std::error_code ec;
+  if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
+  if (ec) throw Error(ExitCode::output, fmt::format("{}: cannot create directory: {}", file.parent_path().string(), ec.message()));
+}
+
+nlohmann::json driver_json(const DriverInfo& d) {
+  return {{"egl_platform", d.egl_platform}, {"egl_vendor", d.egl_vendor}, {"vendor", d.vendor},
+          {"renderer", d.renderer},         {"version", d.version},       {"glsl_version", d.glsl_version}};
+}
+
+void write_json(const fs::path& file, const nlohmann::json& doc) {
+  write_file_atomic(file, [&](const fs::path& tmp) {
+    std::ofstream out(tmp);
+    out << doc.dump(2) << "\n";
+    if (!out) throw Error(ExitCode::output, fmt::format("{}: cannot write", file.string()));
+  });
+}
+
+// An image is replaced atomically; replacing one is said, never silent.
+void write_result(const fs::path& file, const ImageF& image, const nlohmann::json& metadata, std::ostream& out) {
+  const bool existed = fs::exists(file);
+  ensure_parent(file);
+  write_image(file, file.extension() == ".png" ? keep_channels(image, 3) : image);
+  fs::path sidecar = file;
+  sidecar += ".json";
+  write_json(sidecar, metadata);
+  if (existed) out << "  (replaced " << file.string() << ")\n";
+}
+
+nlohmann::json scene_json(const Scene& scene, const std::string& vertex_shader, const std::string& fragment_shader) {
+  return {{"name", scene.name},
+          {"file", scene.file.string()},
+          {"vertex_shader", vertex_shader},
+          {"fragment_shader", fragment_shader},
+          {"width", scene.width},
+          {"height", scene.height},
+          {"format", scene.format == OutputFormat::exr ? "exr" : "png"}};
+}
+
+int render_gpu(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+  AssetLibrary assets(asset_options(options));
+  GlRendererOptions gl_options;
+  gl_options.reuse = !options.no_cache;
+  gl_options.skip_unused = !options.no_cache;
+  GlRenderer renderer(parse_gpu_selection(options.gpu), assets, gl_options);
+  const DriverInfo& d = renderer.driver();
+  out << fmt::format("driver: {} | {} | {} (EGL {}, context {:.1f} ms)\n", d.vendor, d.renderer, d.version,
+                     d.egl_platform, renderer.context_ms());
+  for (Scene& scene : scenes) {
+    const fs::path file = output_path(options, scene, scenes.size());
+    const ShaderPair shaders = shaders_for(scene, options);
+    GlRenderOutput result = renderer.render(scene, shaders);
+    const RenderStats& s = result.stats;
+    nlohmann::json meta = {{"sheen_version", SHEEN_VERSION},
+                           {"renderer", "gpu"},
+                           {"driver", driver_json(d)},
+                           {"scene", scene_json(scene, shaders.vertex.path.string(), shaders.fragment.path.string())},
+                           {"timings_ms", {{"context", renderer.context_ms()}, {"compile", s.compile_ms},
+                                           {"upload", s.upload_ms}, {"draw", s.draw_ms}, {"readback", s.readback_ms}}},
+                           {"program_cached", s.program_cached},
+                           {"textures_uploaded", s.textures_uploaded}};
+    write_result(file, result.image, meta, out);
+    out << fmt::format("{} -> {}  (compile {:.1f} ms, upload {:.1f} ms, draw {:.1f} ms, readback {:.1f} ms)\n",
+                       scene.name, file.string(), s.compile_ms, s.upload_ms, s.draw_ms, s.readback_ms);
+  }
+  return 0;
+}
+
+int render_reference(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+  AssetLibrary assets(asset_options(options));
+  for (Scene& scene : scenes) {
+    const fs::path file = output_path(options, scene, scenes.size());
+    if (!options.vertex_file.empty() || !options.fragment_file.empty())
+      throw Error(ExitCode::usage, "--vert/--frag: the CPU reference renders only the shaders it has twins of");
+    auto start = std::chrono::steady_clock::now();
+    ImageF image = render_cpu(scene, assets);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    nlohmann::json meta = {{"sheen_version", SHEEN_VERSION},
+                           {"renderer", "cpu"},
+                           {"reference_version", kCpuReferenceVersion},
+                           {"scene", scene_json(scene, scene.vertex_shader, scene.fragment_shader)},
+                           {"timings_ms", {{"render", ms}}}};
+    write_result(file, image, meta, out);
+    out << fmt::format("{} -> {}  (cpu reference {:.1f} ms)\n", scene.name, file.string(), ms);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_render_job(const RenderJobOptions& options, std::ostream& out) {
+  std::vector<Scene> scenes = load_scenes(options);
+  if (options.renderer == "cpu") return render_reference(options, scenes, out);
+  return render_gpu(options, scenes, out);
+}
+
+}  // namespace sheen::cli
