@@ -193,7 +193,7 @@ struct GlRenderer::Impl {
   std::map<std::string, std::unique_ptr<GlProgram>> programs;  // key: vertex + '\0' + fragment text
   std::unique_ptr<GlProgram> backdrop_program;
   std::unique_ptr<GlProgram> marker_program;
-  std::map<std::string, GLuint> textures;  // key: kind | reference | base dir [| bump scale]
+  std::map<std::string, GLuint> textures;  // key: kind | content hash of level 0 (each face)
   std::map<std::pair<int, int>, MeshBuffers> grids;
   MeshBuffers sphere, cube;
   Framebuffer framebuffer;
@@ -269,37 +269,39 @@ struct GlRenderer::Impl {
     glBindTexture(target, id);
   }
 
+  // Uploaded textures are keyed by content (the hash of level 0 of each
+  // face), so scenes that name one image differently share one texture.
+  GLuint texture_2d(const char* kind, const MipChain& mips, RenderStats& stats) {
+    const std::string key = fmt::format("{}|{:016x}", kind, content_hash(mips.levels.at(0)));
+    return texture(key, stats, [&] { return upload_texture_2d(mips); });
+  }
+
+  GLuint cube_texture(const CubeMips& faces, RenderStats& stats) {
+    std::string key = "cube";
+    for (const MipChain& face : faces) key += fmt::format("|{:016x}", content_hash(face.levels.at(0)));
+    return texture(key, stats, [&] { return upload_cube_map(faces); });
+  }
+
   // Only what the program uses: the linked program's active samplers decide
   // which textures are built, converted and uploaded.
   void bind_textures(const Scene& scene, const GlProgram& p, RenderStats& stats) {
     const auto base = scene.file.parent_path();
-    const std::string where = "|" + base.string();
     const bool all = !options.skip_unused;
-    if (all || p.uses("normalMap")) {
-      std::string key = fmt::format("normal|{}{}|{}", scene.height_map, where, static_cast<float>(scene.bump_scale));
-      bind(GL_TEXTURE_2D, kNormalMapUnit, texture(key, stats, [&] {
-             return upload_texture_2d(assets.normal_map_mips(scene.height_map, scene.bump_scale, base));
-           }));
-    }
-    if (all || p.uses("decal")) {
-      bind(GL_TEXTURE_2D, kDecalUnit, texture("decal|" + scene.decal + where, stats, [&] {
-             return upload_texture_2d(assets.decal_mips(scene.decal, base));
-           }));
-    }
+    if (all || p.uses("normalMap"))
+      bind(GL_TEXTURE_2D, kNormalMapUnit,
+           texture_2d("normal", assets.normal_map_mips(scene.height_map, scene.bump_scale, base), stats));
+    if (all || p.uses("decal"))
+      bind(GL_TEXTURE_2D, kDecalUnit, texture_2d("decal", assets.decal_mips(scene.decal, base), stats));
     if (all || p.uses("heightField")) {
-      bind(GL_TEXTURE_2D, kHeightFieldUnit, texture("height|" + scene.height_map + where, stats, [&] {
-             return upload_texture_2d(build_mip_chain_for_height(scene, base));
-           }));
+      const Image8& height = assets.height_map(scene.height_map, base);
+      const std::string key = fmt::format("height|{:016x}", content_hash(height));
+      bind(GL_TEXTURE_2D, kHeightFieldUnit,
+           texture(key, stats, [&] { return upload_texture_2d(build_mip_chain(height)); }));
     }
-    if (all || p.uses("envmap") || scene.backdrop) {
-      bind(GL_TEXTURE_CUBE_MAP, kEnvmapUnit, texture("cube|" + scene.environment + where, stats, [&] {
-             return upload_cube_map(assets.cube_mips(scene.environment, base));
-           }));
-    }
+    if (all || p.uses("envmap") || scene.backdrop)
+      bind(GL_TEXTURE_CUBE_MAP, kEnvmapUnit, cube_texture(assets.cube_mips(scene.environment, base), stats));
     glActiveTexture(GL_TEXTURE0);
   }
-
-  MipChain build_mip_chain_for_height(const Scene& scene, const std::filesystem::path& base);
 
   void prepare_framebuffer(const Scene& scene) {
     const bool is_float = scene.format == OutputFormat::exr;
@@ -435,10 +437,6 @@ struct GlRenderer::Impl {
     return out;
   }
 };
-
-MipChain GlRenderer::Impl::build_mip_chain_for_height(const Scene& scene, const std::filesystem::path& base) {
-  return build_mip_chain(assets.height_map(scene.height_map, base));
-}
 
 GlRenderer::GlRenderer(const GpuSelection& gpu, AssetLibrary& assets, GlRendererOptions options)
     : impl_(std::make_unique<Impl>(gpu, assets, options)) {}

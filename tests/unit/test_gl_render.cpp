@@ -279,6 +279,22 @@ TEST(GlResources, OnlyWhatTheProgramUsesIsBuilt) {
   EXPECT_EQ(out.stats.textures_uploaded, 0);
 }
 
+// Textures are keyed by content: a decal named by its course name and by its
+// built-in name is uploaded once.
+TEST(GlResources, TexturesAreSharedByContent) {
+  AssetLibrary assets;
+  GlRenderer renderer(GpuSelection{}, assets);
+  std::vector<SceneOverride> o = bare();
+  o.push_back({"textures.decal", "Texas Longhorn"});
+  Scene course_name = task_scene("01_decal", o);
+  Scene builtin_name = course_name;
+  builtin_name.decal = "emblem";
+  EXPECT_EQ(renderer.render(course_name, load_shader_pair(course_name, kGlsl)).stats.textures_uploaded, 1);
+  EXPECT_EQ(renderer.render(builtin_name, load_shader_pair(builtin_name, kGlsl)).stats.textures_uploaded, 0);
+  builtin_name.decal = "brick";
+  EXPECT_EQ(renderer.render(builtin_name, load_shader_pair(builtin_name, kGlsl)).stats.textures_uploaded, 1);
+}
+
 TEST(GlResources, NoCacheRebuildsEverything) {
   AssetLibrary assets;
   GlRendererOptions options;
