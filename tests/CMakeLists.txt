@@ -12,3 +12,31 @@ target_compile_definitions(sheen_tests PRIVATE
 add_dependencies(sheen_tests sheen)
 gtest_discover_tests(sheen_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+
+# One `sheen check` test per scene file (docs/golden.md, "ctest"): name
+# check/<path under scenes/ without .json>, label task-NN from the NN_ prefix of
+# the scene's "fragment" shader (else of the scene file's name) plus `check`.
+# Each test has its own --out folder, so `ctest -j2` shares no output file.
+file(GLOB_RECURSE SHEEN_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
+list(SORT SHEEN_SCENE_FILES)
+foreach(scene_file IN LISTS SHEEN_SCENE_FILES)
+  file(RELATIVE_PATH scene_rel ${PROJECT_SOURCE_DIR}/scenes ${scene_file})
+  string(REGEX REPLACE "\\.json$" "" scene_rel "${scene_rel}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scene_file})
+  file(READ ${scene_file} scene_text)
+  get_filename_component(scene_name ${scene_file} NAME)
+  set(scene_labels check)
+  if(scene_text MATCHES "\"fragment\"[ \t\r\n]*:[ \t\r\n]*\"([^\"]*/)?([0-9][0-9])_")
+    list(PREPEND scene_labels "task-${CMAKE_MATCH_2}")
+  elseif(scene_name MATCHES "^([0-9][0-9])_")
+    list(PREPEND scene_labels "task-${CMAKE_MATCH_1}")
+  endif()
+  add_test(NAME check/${scene_rel}
+           COMMAND $<TARGET_FILE:sheen> check ${scene_file} --out ${CMAKE_CURRENT_BINARY_DIR}/check-out/${scene_rel})
+  set_tests_properties(check/${scene_rel} PROPERTIES
+    LABELS "${scene_labels}" ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endforeach()
+
+# The stored goldens are what the CPU reference renders now (writes nothing).
+add_test(NAME golden/verify COMMAND $<TARGET_FILE:sheen> golden --verify)
+set_tests_properties(golden/verify PROPERTIES LABELS golden ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   sheen::cli::add_render_command(app, exit_code);
   sheen::cli::add_assets_command(app, exit_code);
   sheen::cli::add_diff_command(app, exit_code);
+  sheen::cli::add_golden_command(app, exit_code);
+  sheen::cli::add_check_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "cpu/cpu_renderer.h"
+#include "golden/check_report.h"
 #include "image/image_io.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -86,19 +87,6 @@ void ensure_parent(const fs::path& file) {
   if (ec) throw Error(ExitCode::output, fmt::format("{}: cannot create directory: {}", file.parent_path().string(), ec.message()));
 }
 
-nlohmann::json driver_json(const DriverInfo& d) {
-  return {{"egl_platform", d.egl_platform}, {"egl_vendor", d.egl_vendor}, {"vendor", d.vendor},
-          {"renderer", d.renderer},         {"version", d.version},       {"glsl_version", d.glsl_version}};
-}
-
-void write_json(const fs::path& file, const nlohmann::json& doc) {
-  write_file_atomic(file, [&](const fs::path& tmp) {
-    std::ofstream out(tmp);
-    out << doc.dump(2) << "\n";
-    if (!out) throw Error(ExitCode::output, fmt::format("{}: cannot write", file.string()));
-  });
-}
-
 // An image is replaced atomically; replacing one is said, never silent.
 void write_result(const fs::path& file, const ImageF& image, const nlohmann::json& metadata, std::ostream& out) {
   const bool existed = fs::exists(file);
@@ -106,7 +94,7 @@ void write_result(const fs::path& file, const ImageF& image, const nlohmann::jso
   write_image(file, file.extension() == ".png" ? keep_channels(image, 3) : image);
   fs::path sidecar = file;
   sidecar += ".json";
-  write_json(sidecar, metadata);
+  write_json_file(sidecar, metadata);
   if (existed) out << "  (replaced " << file.string() << ")\n";
 }
 

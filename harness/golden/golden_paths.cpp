@@ -1,0 +1,59 @@
+#include "golden/golden_paths.h"
+
+#include <algorithm>
+
+#include "util/error.h"
+
+namespace sheen {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path normal_absolute(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
+
+std::vector<fs::path> json_files_below(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw Error(ExitCode::input, dir.string() + ": no such scenes folder");
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const GoldenRoots& roots) {
+  const fs::path relative = normal_absolute(scene_file).lexically_relative(normal_absolute(roots.scenes));
+  if (relative.empty() || *relative.begin() == "..")
+    throw Error(ExitCode::input, scene_file.string() + ": not under the scenes root " + roots.scenes.string() +
+                                     " (use --scenes-root)");
+  fs::path stem = relative;
+  stem.replace_extension();
+  GoldenPaths paths;
+  paths.scene_file = scene_file;
+  paths.relative = stem.generic_string();
+  paths.image = roots.golden / stem;
+  paths.image += format == OutputFormat::exr ? ".exr" : ".png";
+  paths.sidecar = roots.golden / stem;
+  paths.sidecar += ".json";
+  return paths;
+}
+
+std::vector<fs::path> collect_scene_files(const std::vector<std::string>& args, const fs::path& scenes_root) {
+  if (args.empty()) return json_files_below(scenes_root);
+  std::vector<fs::path> files;
+  for (const auto& arg : args) {
+    if (fs::is_directory(arg)) {
+      const auto below = json_files_below(arg);
+      files.insert(files.end(), below.begin(), below.end());
+    } else if (fs::exists(arg)) {
+      files.emplace_back(arg);
+    } else {
+      throw Error(ExitCode::input, arg + ": no such scene file or folder");
+    }
+  }
+  return files;
+}
+
+}  // namespace sheen

@@ -1,0 +1,34 @@
+#pragma once
+// Where a scene's golden lives: golden/ mirrors scenes/, so
+// scenes/tasks/02_diffuse.json -> golden/tasks/02_diffuse.png (.exr for float
+// scenes) + golden/tasks/02_diffuse.json (the sidecar). docs/golden.md.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace sheen {
+
+struct GoldenRoots {
+  std::filesystem::path scenes = std::filesystem::path(SHEEN_SOURCE_DIR) / "scenes";
+  std::filesystem::path golden = std::filesystem::path(SHEEN_SOURCE_DIR) / "golden";
+};
+
+struct GoldenPaths {
+  std::filesystem::path scene_file;  // as given
+  std::string relative;              // "tasks/02_diffuse": scene path under the root, no extension
+  std::filesystem::path image;       // golden/tasks/02_diffuse.png or .exr
+  std::filesystem::path sidecar;     // golden/tasks/02_diffuse.json
+};
+
+// Error(input) if scene_file is not under roots.scenes.
+GoldenPaths golden_paths(const std::filesystem::path& scene_file, OutputFormat format, const GoldenRoots& roots);
+
+// Each argument is a scene file (kept in order) or a folder (every *.json
+// below it, sorted); no arguments means the scenes root. Error(input) for an
+// argument that does not exist.
+std::vector<std::filesystem::path> collect_scene_files(const std::vector<std::string>& args,
+                                                       const std::filesystem::path& scenes_root);
+
+}  // namespace sheen

@@ -1,0 +1,52 @@
+#include "golden/golden_store.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "image/image_io.h"
+#include "golden/output_dir.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace sheen {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<std::string> read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+ImageF stored_form(const ImageF& render, OutputFormat format) {
+  const ImageF rgb = keep_channels(render, std::min(render.channels, 3));
+  return format == OutputFormat::png ? to_float(to_image8(rgb)) : rgb;
+}
+
+StoredGolden read_golden(const GoldenPaths& paths) {
+  StoredGolden golden;
+  if (fs::exists(paths.image)) golden.image = read_image(paths.image);
+  golden.sidecar_text = read_text(paths.sidecar);
+  return golden;
+}
+
+void write_golden(const GoldenPaths& paths, const ImageF& stored, const std::string& sidecar_text) {
+  make_output_dir(paths.image.parent_path());
+  write_file_atomic(paths.sidecar, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << sidecar_text;
+    out.close();
+    if (!out) throw Error(ExitCode::output, paths.sidecar.string() + ": cannot write");
+    write_image(paths.image, stored);
+  });
+}
+
+bool same_pixels(const ImageF& a, const ImageF& b) {
+  return a.width == b.width && a.height == b.height && a.channels == b.channels && a.pixels == b.pixels;
+}
+
+}  // namespace sheen

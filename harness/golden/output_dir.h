@@ -1,0 +1,11 @@
+#pragma once
+// Folders for golden and check outputs.
+#include <filesystem>
+
+namespace sheen {
+
+// create_directories; Error(ExitCode::output) naming the folder if it cannot
+// be made (e.g. a file is in the way).
+void make_output_dir(const std::filesystem::path& dir);
+
+}  // namespace sheen
