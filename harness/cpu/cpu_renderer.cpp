@@ -1,0 +1,54 @@
+#include "cpu/cpu_renderer.h"
+
+#include <algorithm>
+#include <string>
+#include <thread>
+
+#include "cpu/draw_list.h"
+#include "cpu/framebuffer.h"
+#include "cpu/geometry.h"
+#include "cpu/tile_renderer.h"
+#include "cpu/tiles.h"
+#include "scene/scene_frame.h"
+#include "util/error.h"
+
+namespace sheen {
+namespace {
+
+// Keeps the snapped window coordinates of the guard band (clip.h) far from
+// int64 overflow in the edge functions (rasterizer.h).
+constexpr int kMaxViewport = 16384;
+
+void check_scene(const Scene& scene) {
+  const std::string where = scene.file.empty() ? std::string("SCENE") : scene.file.string();
+  if (scene.width < 1 || scene.height < 1 || scene.width > kMaxViewport || scene.height > kMaxViewport) {
+    throw Error(ExitCode::input, where + ": width and height must be 1.." + std::to_string(kMaxViewport) +
+                                     " for the CPU reference");
+  }
+}
+
+int thread_count(const CpuRenderOptions& options) {
+  if (options.threads > 0) return options.threads;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
+ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptions& options) {
+  check_scene(scene);
+  const SceneFrame frame = make_scene_frame(scene);
+  std::vector<cpu::DrawState> draws = cpu::make_draws(scene, frame, assets);
+
+  cpu::PrimitiveList primitives;
+  for (std::size_t i = 0; i < draws.size(); ++i) {
+    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives);
+  }
+  const cpu::TileBins bins = cpu::bin_primitives(primitives, scene.width, scene.height);
+
+  // glClear (17.4.3): background colour with alpha 0, depth 1.
+  cpu::Framebuffer fb(scene.width, scene.height, scene.format, glm::dvec4(scene.background_color, 0.0));
+  cpu::render_tiles(bins, primitives, draws, fb, thread_count(options));
+  return fb.take_image();
+}
+
+}  // namespace sheen

@@ -1,0 +1,19 @@
+#pragma once
+// The per-vertex and per-primitive stages for one draw: the vertex twin on
+// every vertex (GL 4.5 compat 11.1), clipping (13.5), the perspective divide
+// and viewport transform (13.6.1), triangle setup (14.6.1). Polygons left by
+// clipping are split into a fan (0, i, i + 1), in order, so triangles stay
+// in draw order.
+#include <cstdint>
+#include <vector>
+
+#include "cpu/draw_state.h"
+#include "cpu/primitives.h"
+
+namespace sheen::cpu {
+
+// Fills draw.vertices and appends the draw's rasterisable primitives,
+// tagged with `draw_id`, to `out`.
+void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int height, PrimitiveList& out);
+
+}  // namespace sheen::cpu

@@ -1,0 +1,113 @@
+#pragma once
+// Triangle rasterisation, GL 4.5 compatibility spec 14.6.1: a fragment is
+// produced for each pixel whose centre (x + 1/2, y + 1/2) lies inside the
+// triangle. Window coordinates are snapped to kSubpixelBits fractional bits
+// (round to nearest), as real implementations do, and coverage is decided by
+// exact int64 edge functions, so two triangles sharing an edge agree on every
+// pixel centre. Ties (a centre exactly on an edge) follow the top-left rule
+// of D3D and of Mesa's rasterisers, applied with y = window y (Mesa renders
+// to a framebuffer object with its row 0 at window y = 0 and treats row 0 as
+// the top): a centre on an edge belongs to the triangle only if that edge
+// is a left edge (interior to its right) or a horizontal edge whose interior
+// lies at greater window y. In the picture as shown (row 0 = top, window y
+// flipped) that is a bottom-left rule. Either winding is accepted (no
+// culling): triangles are reordered to counter-clockwise, which changes no
+// varying.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include <glm/glm.hpp>
+
+namespace sheen::cpu {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixel = std::int64_t{1} << kSubpixelBits;  // 256 per pixel
+
+// A vertex after the perspective divide and the viewport transform (13.6.1).
+struct WindowVertex {
+  std::int64_t x = 0, y = 0;  // x_w, y_w in 1/256 pixel, snapped
+  double z = 0.0;             // z_w in [0,1] (default depth range)
+  double inv_w = 0.0;         // 1 / w_c, for perspective-correct varyings
+};
+
+// Perspective divide and viewport transform, 13.6.1 (viewport (0, 0, width,
+// height), depth range [0, 1]): x_w = (x_d + 1) width / 2, y_w = (y_d + 1)
+// height / 2, z_w = (z_d + 1) / 2; x_w, y_w rounded to the nearest 1/256.
+WindowVertex to_window(const glm::dvec4& clip, int width, int height);
+
+// Half-open pixel rectangle [x0, x1) x [y0, y1) in window coordinates.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct RasterTriangle {
+  std::array<WindowVertex, 3> v;       // counter-clockwise
+  std::array<std::uint32_t, 3> id{};  // the vertices' indices in their draw's vertex pool
+  std::int64_t area2 = 0;             // twice the area, in 1/256^2 pixel, > 0
+  std::array<bool, 3> owns_ties{};    // edge i (opposite vertex i) is top or left
+  PixelRect bounds;                   // pixels whose centres can be inside, in the viewport
+  std::uint32_t draw = 0;             // which draw call it belongs to
+};
+
+// Orders the vertices counter-clockwise and prepares the edges. nullopt for a
+// triangle of zero area after snapping (it produces no fragment) or one that
+// covers no pixel centre of the width x height viewport.
+std::optional<RasterTriangle> setup_triangle(const std::array<WindowVertex, 3>& v,
+                                             const std::array<std::uint32_t, 3>& id, int width,
+                                             int height);
+
+// A 2x2 quad at even (x, y). Fragment k is pixel (x + (k & 1), y + (k >> 1)):
+// 0 and 1 on the lower row, 2 and 3 on the upper one. edge[k][i] is edge
+// function i at the centre of fragment k (so its barycentric coordinate i is
+// edge[k][i] / area2); it is defined for helper fragments too.
+struct Quad {
+  int x = 0, y = 0;
+  unsigned mask = 0;  // bit k: fragment k is covered and inside the rectangle
+  std::array<std::array<std::int64_t, 3>, 4> edge{};
+};
+
+// Edge function i at the centre of pixel (px, py).
+std::int64_t edge_at(const RasterTriangle& t, int i, int px, int py);
+
+// True if a centre with edge values e is covered (tie rule included).
+inline bool covers(const RasterTriangle& t, const std::array<std::int64_t, 3>& e) {
+  for (int i = 0; i < 3; ++i) {
+    if (e[i] < 0 || (e[i] == 0 && !t.owns_ties[i])) return false;
+  }
+  return true;
+}
+
+// Calls visit(const Quad&) for each quad of `rect` (even-aligned) that has a
+// covered fragment, bottom to top, left to right.
+template <class Visit>
+void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit) {
+  const int x0 = std::max(rect.x0, t.bounds.x0), x1 = std::min(rect.x1, t.bounds.x1);
+  const int y0 = std::max(rect.y0, t.bounds.y0), y1 = std::min(rect.y1, t.bounds.y1);
+  if (x0 >= x1 || y0 >= y1) return;
+  const int qx0 = x0 & ~1, qy0 = y0 & ~1;
+  std::array<std::int64_t, 3> base{}, step_x{}, step_y{};
+  for (int i = 0; i < 3; ++i) {
+    base[i] = edge_at(t, i, qx0, qy0);
+    step_x[i] = edge_at(t, i, qx0 + 1, qy0) - base[i];
+    step_y[i] = edge_at(t, i, qx0, qy0 + 1) - base[i];
+  }
+  Quad q;
+  for (q.y = qy0; q.y < y1; q.y += 2) {
+    for (q.x = qx0; q.x < x1; q.x += 2) {
+      q.mask = 0;
+      for (int k = 0; k < 4; ++k) {
+        const int px = q.x + (k & 1), py = q.y + (k >> 1);
+        for (int i = 0; i < 3; ++i) {
+          q.edge[k][i] = base[i] + (px - qx0) * step_x[i] + (py - qy0) * step_y[i];
+        }
+        const bool inside = px >= rect.x0 && px < rect.x1 && py >= rect.y0 && py < rect.y1;
+        if (inside && covers(t, q.edge[k])) q.mask |= 1u << k;
+      }
+      if (q.mask != 0) visit(q);
+    }
+  }
+}
+
+}  // namespace sheen::cpu

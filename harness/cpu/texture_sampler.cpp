@@ -1,0 +1,123 @@
+#include "cpu/texture_sampler.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "assets/cube_map_faces.h"
+
+namespace sheen::cpu {
+namespace {
+
+constexpr double kByte = 1.0 / 255.0;
+
+// floor(x) without a libm call (the baseline x86-64 target has no SSE4.1
+// round instruction); exact for |x| < 2^52, which sample_bilinear ensures.
+double floor_of(double x) {
+  const double t = static_cast<double>(static_cast<std::int64_t>(x));
+  return t > x ? t - 1.0 : t;
+}
+
+// Beyond 2^52 texels a double has no fraction left: wrapping is meaningless.
+constexpr double kMaxTexelCoordinate = 4503599627370496.0;
+
+// floor(x) wrapped into [0, size) as the wrap mode says; x is finite.
+int wrap_index(double x, int size, Wrap wrap) {
+  if (wrap == Wrap::repeat) {
+    const double m = x - size * floor_of(x / size);  // mod, in [0, size]
+    const int i = static_cast<int>(m);
+    return i >= size ? 0 : i;
+  }
+  if (x < 0.0) return 0;
+  if (x > size - 1) return size - 1;
+  return static_cast<int>(x);
+}
+
+glm::dvec2 level_size(const Image8& level) {
+  return {static_cast<double>(level.width), static_cast<double>(level.height)};
+}
+
+}  // namespace
+
+glm::dvec4 fetch_texel(const Image8& level, int i, int j) {
+  const std::uint8_t* p = &level.pixels[level.index(i, j)];
+  switch (level.channels) {
+    case 1: return {p[0] * kByte, 0.0, 0.0, 1.0};
+    case 2: return {p[0] * kByte, p[1] * kByte, 0.0, 1.0};
+    case 3: return {p[0] * kByte, p[1] * kByte, p[2] * kByte, 1.0};
+    default: return {p[0] * kByte, p[1] * kByte, p[2] * kByte, p[3] * kByte};
+  }
+}
+
+glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st) {
+  const double u = st.s * level.width - 0.5, v = st.t * level.height - 0.5;
+  if (!(std::abs(u) < kMaxTexelCoordinate && std::abs(v) < kMaxTexelCoordinate)) return glm::dvec4(0.0);
+  const double fu = floor_of(u), fv = floor_of(v);
+  const double alpha = u - fu, beta = v - fv;
+  const int i0 = wrap_index(fu, level.width, wrap), j0 = wrap_index(fv, level.height, wrap);
+  const bool repeat = wrap == Wrap::repeat;  // then wrap(x + 1) = (wrap(x) + 1) mod size
+  const int i1 = repeat ? (i0 + 1 == level.width ? 0 : i0 + 1) : wrap_index(fu + 1.0, level.width, wrap);
+  const int j1 = repeat ? (j0 + 1 == level.height ? 0 : j0 + 1) : wrap_index(fv + 1.0, level.height, wrap);
+  const std::uint8_t* t00 = &level.pixels[level.index(i0, j0)];
+  const std::uint8_t* t10 = &level.pixels[level.index(i1, j0)];
+  const std::uint8_t* t01 = &level.pixels[level.index(i0, j1)];
+  const std::uint8_t* t11 = &level.pixels[level.index(i1, j1)];
+  const double w00 = (1.0 - alpha) * (1.0 - beta), w10 = alpha * (1.0 - beta);
+  const double w01 = (1.0 - alpha) * beta, w11 = alpha * beta;
+  glm::dvec4 result(0.0, 0.0, 0.0, 1.0);  // table 15.1: missing G, B read 0, A reads 1
+  for (int c = 0; c < level.channels && c < 4; ++c) {
+    result[c] = (w00 * t00[c] + w10 * t10[c] + w01 * t01[c] + w11 * t11[c]) * kByte;
+  }
+  return result;
+}
+
+double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy) {
+  const glm::dvec2 dx = dst_dx * size0, dy = dst_dy * size0;
+  // log2(rho) = log2(rho^2) / 2: one logarithm, no square root.
+  const double rho2 = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
+  return 0.5 * std::log2(rho2);
+}
+
+glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda) {
+  if (!(lambda > 0.0)) return sample_bilinear(mips.levels[0], wrap, st);  // also NaN
+  const int q = static_cast<int>(mips.levels.size()) - 1;
+  if (lambda >= q) return sample_bilinear(mips.levels[q], wrap, st);
+  const double d1 = floor_of(lambda);
+  const double f = lambda - d1;
+  const auto level = static_cast<std::size_t>(d1);
+  const glm::dvec4 t1 = sample_bilinear(mips.levels[level], wrap, st);
+  const glm::dvec4 t2 = sample_bilinear(mips.levels[level + 1], wrap, st);
+  return (1.0 - f) * t1 + f * t2;
+}
+
+glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, const glm::dvec2& dst_dx,
+                     const glm::dvec2& dst_dy) {
+  const double lambda = lod_lambda(level_size(mips.levels[0]), dst_dx, dst_dy);
+  return sample_mipmapped(mips, wrap, st, lambda);
+}
+
+FaceAxes face_axes(int face, const glm::dvec3& r) {
+  switch (face) {  // table 8.19
+    case 0: return {-r.z, -r.y, r.x};
+    case 1: return {r.z, -r.y, -r.x};
+    case 2: return {r.x, r.z, r.y};
+    case 3: return {r.x, -r.z, -r.y};
+    case 4: return {r.x, -r.y, r.z};
+    default: return {-r.x, -r.y, -r.z};
+  }
+}
+
+glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr) {
+  const FaceAxes a = face_axes(face, r);
+  const FaceAxes d = face_axes(face, dr);  // linear: the derivative of (sc, tc, ma)
+  return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
+}
+
+glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
+                       const std::array<glm::dvec3, 4>& quad) {
+  const CubeFaceCoord c = select_cube_face(direction);
+  const glm::dvec2 dx = face_coord_derivative(c.face, direction, quad[1] - quad[0]);
+  const glm::dvec2 dy = face_coord_derivative(c.face, direction, quad[2] - quad[0]);
+  return sample_2d(mips[c.face], Wrap::clamp_to_edge, {c.s, c.t}, dx, dy);
+}
+
+}  // namespace sheen::cpu

@@ -1,0 +1,66 @@
+#pragma once
+// Texture sampling as GL 4.5 compatibility spec 8.13 (cube maps) and 8.14
+// (minification, magnification, mipmapping) define it, for the filters the
+// course uses: min LINEAR_MIPMAP_LINEAR, mag LINEAR. Texels are byte / 255;
+// a texture without alpha reads alpha 1, one without G, B reads 0 there
+// (table 15.1, conversion to RGBA). Level sizes are each level's own.
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "assets/texture_data.h"
+#include "image/image_buf.h"
+
+namespace sheen::cpu {
+
+enum class Wrap { repeat, clamp_to_edge };
+
+// Texel (i, j) of `level`, i = column, j = row (row 0 = t = 0), already wrapped.
+glm::dvec4 fetch_texel(const Image8& level, int i, int j);
+
+// 8.14.2, LINEAR on one level: u = s * w, i0 = wrap(floor(u - 1/2)),
+// i1 = wrap(i0 + 1), alpha = frac(u - 1/2) (likewise t, j, beta), the four
+// texels weighted (1-a)(1-b), a(1-b), (1-a)b, ab. REPEAT wraps mod size,
+// CLAMP_TO_EDGE clamps to [0, size - 1].
+glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st);
+
+// 8.14.1: lambda = log2(rho), rho = max(sqrt(ux^2 + vx^2), sqrt(uy^2 + vy^2))
+// with (ux, vx) = d(s,t)/dx * size0 and (uy, vy) = d(s,t)/dy * size0.
+// rho = 0 gives -infinity (magnification).
+double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy);
+
+// 8.14 and 8.14.3: lambda <= 0 (c = 0 for mag LINEAR with a mipmapped min
+// filter) magnifies: LINEAR on level 0. Otherwise LINEAR_MIPMAP_LINEAR:
+// with q the last level, lambda >= q reads level q alone; else levels
+// d1 = floor(lambda), d2 = d1 + 1, blended (1 - frac) * t1 + frac * t2.
+glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda);
+
+// A 2D texture lookup with explicit derivatives of (s, t).
+glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, const glm::dvec2& dst_dx,
+                     const glm::dvec2& dst_dy);
+
+// Table 8.19's (sc, tc, ma) of direction r for `face`, with ma signed so
+// that it is positive for the directions that select that face; linear in r.
+struct FaceAxes {
+  double sc = 0.0, tc = 0.0, ma = 0.0;
+};
+FaceAxes face_axes(int face, const glm::dvec3& r);
+
+// The derivative of the face coordinates s = (sc / ma + 1) / 2,
+// t = (tc / ma + 1) / 2 at direction r (on `face`) along a change dr of the
+// direction, by the quotient rule: ds = (dsc - sc dma / ma) / (2 ma).
+glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr);
+
+// 8.13: the face of `direction` (select_cube_face), then the 2D lookup of
+// that face with CLAMP_TO_EDGE (not seamless: TEXTURE_CUBE_MAP_SEAMLESS is
+// off). For the level of detail, 8.14.1's u, v are the face coordinates s, t
+// of that face times its size; their derivatives are taken at the fragment's
+// own direction from the coarse derivatives of the direction over the quad,
+// d/dx = quad[1] - quad[0], d/dy = quad[2] - quad[0] (rasterizer.h's order),
+// so each fragment has its own level of detail even where the quad spans two
+// faces. (llvmpipe does the same; the finite differences of the four
+// directions projected onto one face are the other common choice.)
+glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
+                       const std::array<glm::dvec3, 4>& quad);
+
+}  // namespace sheen::cpu

@@ -1,0 +1,71 @@
+#include "cpu/tile_renderer.h"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "cpu/quad_shading.h"
+
+namespace sheen::cpu {
+namespace {
+
+// The line's fragments in rect, one quad at a time (line_fragments sorts
+// them by quad).
+void render_line(const RasterLine& line, const PixelRect& rect, const DrawState& draw, Framebuffer& fb,
+                 QuadTextures& textures, std::vector<glm::ivec2>& fragments) {
+  line_fragments(line, rect, fragments);
+  for (std::size_t i = 0; i < fragments.size();) {
+    const int qx = fragments[i].x & ~1, qy = fragments[i].y & ~1;
+    unsigned mask = 0;
+    for (; i < fragments.size() && (fragments[i].x & ~1) == qx && (fragments[i].y & ~1) == qy; ++i) {
+      mask |= 1u << ((fragments[i].x - qx) + 2 * (fragments[i].y - qy));
+    }
+    shade_line_quad(qx, qy, mask, line, draw, fb, textures);
+  }
+}
+
+void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives,
+                 const std::vector<DrawState>& draws, Framebuffer& fb, QuadTextures& textures,
+                 std::vector<glm::ivec2>& fragments) {
+  const PixelRect rect = bins.rect(tile);
+  for (std::uint32_t index : bins.primitives[tile]) {
+    const PrimitiveList::Ref& ref = primitives.order[index];
+    const DrawState& draw = draws[primitives.draw(ref)];
+    if (ref.line) {
+      render_line(primitives.lines[ref.index], rect, draw, fb, textures, fragments);
+      continue;
+    }
+    const RasterTriangle& t = primitives.triangles[ref.index];
+    for_each_quad(t, rect, [&](const Quad& q) { shade_quad(q, t, draw, fb, textures); });
+  }
+}
+
+}  // namespace
+
+void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
+                  Framebuffer& fb, int threads) {
+  std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    QuadTextures textures;
+    std::vector<glm::ivec2> fragments;  // reused: no allocation per line
+    try {
+      for (int tile = next++; tile < bins.count(); tile = next++) {
+        render_tile(tile, bins, primitives, draws, fb, textures, fragments);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = bins.count();  // the others stop at their next tile
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace sheen::cpu

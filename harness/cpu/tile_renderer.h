@@ -1,0 +1,17 @@
+#pragma once
+// Runs the binned primitives of every tile on `threads` threads. Tiles are
+// claimed in any order, but each is rasterised by one thread in draw order
+// and owns its pixels, so the output is bit-identical for any thread count.
+#include <vector>
+
+#include "cpu/draw_state.h"
+#include "cpu/framebuffer.h"
+#include "cpu/primitives.h"
+#include "cpu/tiles.h"
+
+namespace sheen::cpu {
+
+void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
+                  Framebuffer& fb, int threads);
+
+}  // namespace sheen::cpu

@@ -1,0 +1,27 @@
+// Twin of glsl/05_diffspec.frag.
+#include "cpu/twins/course_uniforms.h"
+#include "cpu/twins/shader_functions.h"
+#include "cpu/twins/torus_varyings.h"
+#include "cpu/twins/twins.h"
+
+namespace sheen::cpu {
+namespace {
+
+using namespace glsl;
+
+vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures&) {
+  const auto [LMa, LMd, LMs, shininess] = lighting(u);
+  const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
+
+  vec3 L = safeNormalize(lightDirection);
+  vec3 H = safeNormalize(halfAngle);
+  double diffuse = max(L.z, 0.0);
+  double specular = blinn(L.z, H.z, shininess);
+  return vec4(vec3(LMa) + vec3(LMd) * diffuse + vec3(LMs) * specular, 1.0);
+}
+
+}  // namespace
+
+const FragmentTwin kDiffspec05 = {"05_diffspec.frag", frag_main, 0};
+
+}  // namespace sheen::cpu

@@ -1,0 +1,36 @@
+// Twin of glsl/09_combo.frag.
+#include "cpu/twins/course_uniforms.h"
+#include "cpu/twins/shader_functions.h"
+#include "cpu/twins/torus_varyings.h"
+#include "cpu/twins/twins.h"
+
+namespace sheen::cpu {
+namespace {
+
+using namespace glsl;
+
+vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+  const auto [LMa, LMd, LMs, shininess] = lighting(u);
+  const sampler2D normalMap{&t, kNormalMapUnit};
+  const samplerCube envmap{&t, kEnvmapUnit};
+  const mat3 objectToWorld = u.frame->object_to_world;
+  const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
+
+  vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
+  vec3 L = safeNormalize(lightDirection);
+  vec3 H = safeNormalize(halfAngle);
+  double NdotL = dot(N, L);
+  double diffuse = max(NdotL, 0.0);
+  double specular = blinn(NdotL, dot(N, H), shininess);
+  vec3 R = reflect(-eyeDirection, N);
+  vec3 world = objectToWorld * (mat3(c0, c1, c2) * R);
+  vec3 reflection = vec3(textureCube(envmap, world));
+  return vec4(0.5 * (vec3(LMa) + vec3(LMd) * diffuse) + 0.5 * vec3(LMs) * specular + 0.6 * reflection, 1.0);
+}
+
+}  // namespace
+
+const FragmentTwin kCombo09 = {"09_combo.frag", frag_main,
+                               unit_bit(kNormalMapUnit) | unit_bit(kEnvmapUnit)};
+
+}  // namespace sheen::cpu

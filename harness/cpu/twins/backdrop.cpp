@@ -1,0 +1,31 @@
+// Twins of internal_shaders::kBackdropVert and kBackdropFrag.
+#include "cpu/twins/twins.h"
+
+namespace sheen::cpu {
+namespace {
+
+using namespace glsl;
+
+void backdrop_vert(const glm::dvec3& attribute, const DrawUniforms& u, const TwinVariant&,
+                   ShadedVertex& out) {
+  const vec3 position = attribute;
+  const mat4 viewProjection = u.mvp;
+
+  vec3 direction = position;
+  out.clip = viewProjection * vec4(position, 1.0);
+  for (int i = 0; i < 3; ++i) out.varyings[i] = direction[i];
+}
+
+vec4 backdrop_frag(const double* varyings, const DrawUniforms&, const TwinVariant&, QuadTextures& t) {
+  const samplerCube envmap{&t, kEnvmapUnit};
+  const vec3 direction = vec3(varyings[0], varyings[1], varyings[2]);
+
+  return vec4(vec3(textureCube(envmap, direction)), 1.0);
+}
+
+}  // namespace
+
+const VertexTwin kBackdropVert = {"backdrop.vert (internal)", backdrop_vert, 3};
+const FragmentTwin kBackdropFrag = {"backdrop.frag (internal)", backdrop_frag, unit_bit(kEnvmapUnit)};
+
+}  // namespace sheen::cpu

@@ -1,0 +1,20 @@
+#pragma once
+// The helper functions that glsl/*.vert and glsl/*.frag declare, written once
+// (every shader carries its own copy, with identical text).
+#include "cpu/twins/glsl.h"
+
+namespace sheen::cpu::glsl {
+
+// Unit vector, or zero for a (near) zero vector: never divides by zero.
+inline vec3 safeNormalize(vec3 v) {
+  double len2 = dot(v, v);
+  return len2 > 1.0e-30 ? v * inversesqrt(len2) : vec3(0.0);
+}
+
+// pow(NdotH, shininess) where the light reaches the surface, else 0; never
+// pow(0, 0). `shininess` is the uniform the GLSL reads.
+inline double blinn(double NdotL, double NdotH, double shininess) {
+  return (NdotL > 0.0 && NdotH > 0.0) ? pow(NdotH, shininess) : 0.0;
+}
+
+}  // namespace sheen::cpu::glsl

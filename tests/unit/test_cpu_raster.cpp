@@ -1,0 +1,283 @@
+// The CPU reference's rasteriser, clipper and interpolation (harness/cpu/).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "cpu/clip.h"
+#include "cpu/framebuffer.h"
+#include "cpu/geometry.h"
+#include "cpu/line_rasterizer.h"
+#include "cpu/rasterizer.h"
+#include "cpu/tile_renderer.h"
+#include "cpu/tiles.h"
+
+namespace sheen::cpu {
+namespace {
+
+constexpr int kSize = 48;
+
+WindowVertex at(double x, double y) {
+  WindowVertex v;
+  v.x = std::llround(x * kSubpixel);
+  v.y = std::llround(y * kSubpixel);
+  v.inv_w = 1.0;
+  return v;
+}
+
+// Adds 1 to hits[y * kSize + x] for every fragment of the triangle.
+void count(const std::array<WindowVertex, 3>& v, std::vector<int>& hits) {
+  const auto t = setup_triangle(v, {0, 1, 2}, kSize, kSize);
+  if (!t) return;
+  for_each_quad(*t, PixelRect{0, 0, kSize, kSize}, [&](const Quad& q) {
+    for (int k = 0; k < 4; ++k) {
+      if (q.mask & (1u << k)) ++hits[(q.y + (k >> 1)) * kSize + q.x + (k & 1)];
+    }
+  });
+}
+
+std::int64_t cross(const WindowVertex& a, const WindowVertex& b, std::int64_t cx, std::int64_t cy) {
+  return (b.x - a.x) * (cy - a.y) - (b.y - a.y) * (cx - a.x);
+}
+
+TEST(CpuRaster, FanOfEightTrianglesHitsEveryInsidePixelOnce) {
+  const WindowVertex centre = at(20.3, 17.7);
+  std::vector<WindowVertex> rim;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 8.0 + 0.1;
+    rim.push_back(at(20.3 + 14.0 * std::cos(a), 17.7 + 14.0 * std::sin(a)));
+  }
+  std::vector<int> hits(kSize * kSize, 0);
+  for (int i = 0; i < 8; ++i) {
+    const WindowVertex& a = rim[i];
+    const WindowVertex& b = rim[(i + 1) % 8];
+    // Alternate windings: the rasteriser must not cull either.
+    if (i % 2 == 0) count({centre, a, b}, hits);
+    else count({centre, b, a}, hits);
+  }
+  int inside = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const std::int64_t cx = x * kSubpixel + kSubpixel / 2, cy = y * kSubpixel + kSubpixel / 2;
+      bool in = true, on_boundary = false;
+      for (int i = 0; i < 8; ++i) {
+        const std::int64_t e = cross(rim[i], rim[(i + 1) % 8], cx, cy);  // counter-clockwise rim
+        in = in && e >= 0;
+        on_boundary = on_boundary || e == 0;
+      }
+      const int h = hits[y * kSize + x];
+      if (on_boundary) EXPECT_LE(h, 1) << x << "," << y;
+      else EXPECT_EQ(h, in ? 1 : 0) << x << "," << y;
+      inside += in ? 1 : 0;
+    }
+  }
+  EXPECT_GT(inside, 500);  // the octagon has area ~554 px^2
+}
+
+TEST(CpuRaster, SamplesPixelCentresWithLeftEdgeOwningTies) {
+  // Rectangle x in [0.5, 2.5], y in [0, 4]: centres x = 0.5 (left edge) and
+  // 2.5 (right edge) lie on edges; only the left one is owned.
+  std::vector<int> hits(kSize * kSize, 0);
+  count({at(0.5, 0), at(2.5, 0), at(2.5, 4)}, hits);
+  count({at(0.5, 0), at(2.5, 4), at(0.5, 4)}, hits);
+  for (int y = 0; y < 6; ++y) {
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(hits[y * kSize + x], (x <= 1 && y <= 3) ? 1 : 0) << x << "," << y;
+  }
+}
+
+TEST(CpuRaster, HorizontalTieGoesToTheTriangleAtGreaterWindowY) {
+  // Rectangle y in [0.5, 2.5]: the edge at y = 0.5 (interior above) owns its
+  // centres, the edge at y = 2.5 does not.
+  std::vector<int> hits(kSize * kSize, 0);
+  count({at(0, 0.5), at(4, 0.5), at(4, 2.5)}, hits);
+  count({at(0, 0.5), at(4, 2.5), at(0, 2.5)}, hits);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 6; ++x) EXPECT_EQ(hits[y * kSize + x], (y <= 1 && x <= 3) ? 1 : 0) << x << "," << y;
+  }
+}
+
+TEST(CpuRaster, SharedDiagonalThroughCentresIsCoveredOnce) {
+  std::vector<int> hits(kSize * kSize, 0);
+  count({at(0, 0), at(8, 0), at(8, 8)}, hits);
+  count({at(8, 8), at(0, 8), at(0, 0)}, hits);
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(hits[y * kSize + x], 1) << x << "," << y;
+  }
+}
+
+TEST(CpuRaster, ZeroAreaTriangleProducesNothing) {
+  EXPECT_FALSE(setup_triangle({at(1, 1), at(5, 5), at(9, 9)}, {0, 1, 2}, kSize, kSize).has_value());
+}
+
+std::vector<glm::ivec2> line_pixels(double ax, double ay, double bx, double by) {
+  std::vector<glm::ivec2> out;
+  const auto l = setup_line(at(ax, ay), at(bx, by), {0, 1}, kSize, kSize);
+  if (l) line_fragments(*l, PixelRect{0, 0, kSize, kSize}, out);
+  std::sort(out.begin(), out.end(), [](auto p, auto q) { return p.x != q.x ? p.x < q.x : p.y < q.y; });
+  return out;
+}
+
+TEST(CpuLines, DiamondExitLeavesTheLastPixelOut) {
+  // From the centre of pixel (1, 2) to the centre of pixel (5, 2).
+  const std::vector<glm::ivec2> expected = {{1, 2}, {2, 2}, {3, 2}, {4, 2}};
+  EXPECT_EQ(line_pixels(1.5, 2.5, 5.5, 2.5), expected);
+  // Reversed: (5, 2) is produced, (1, 2) is not.
+  const std::vector<glm::ivec2> reversed = {{2, 2}, {3, 2}, {4, 2}, {5, 2}};
+  EXPECT_EQ(line_pixels(5.5, 2.5, 1.5, 2.5), reversed);
+  // y-major.
+  const std::vector<glm::ivec2> vertical = {{3, 0}, {3, 1}, {3, 2}};
+  EXPECT_EQ(line_pixels(3.5, 0.5, 3.7, 3.5), vertical);
+}
+
+TEST(CpuLines, LineBetweenTwoRowsGoesWhereThePerturbationPushesIt) {
+  // Exactly on y = 3 (between rows 2 and 3): perturbed by -eps^2, row 2.
+  std::vector<glm::ivec2> expected;
+  for (int x = 0; x < 6; ++x) expected.push_back({x, 2});
+  EXPECT_EQ(line_pixels(0.2, 3.0, 6.2, 3.0), expected);
+  // Exactly on x = 3, y-major: perturbed by -eps, column 2.
+  const std::vector<glm::ivec2> vertical = {{2, 1}, {2, 2}, {2, 3}};
+  EXPECT_EQ(line_pixels(3.0, 1.2, 3.0, 4.2), vertical);
+}
+
+TEST(CpuLines, PolylineHitsTheSharedVertexOnce) {
+  std::vector<int> hits(kSize * kSize, 0);
+  for (const auto& p : line_pixels(1.5, 1.5, 7.5, 3.5)) ++hits[p.y * kSize + p.x];
+  for (const auto& p : line_pixels(7.5, 3.5, 13.5, 1.5)) ++hits[p.y * kSize + p.x];
+  EXPECT_EQ(hits[3 * kSize + 7], 1);
+  EXPECT_EQ(*std::max_element(hits.begin(), hits.end()), 1);
+  EXPECT_EQ(std::count(hits.begin(), hits.end(), 1), 12);  // 6 + 6 columns
+}
+
+ShadedVertex clip_vertex(double x, double y, double z, double w, double varying) {
+  ShadedVertex v;
+  v.clip = {x, y, z, w};
+  v.varyings[0] = varying;
+  return v;
+}
+
+TEST(CpuClip, NearPlaneCutKeepsTheVisiblePartAndInterpolatesInClipSpace) {
+  // One vertex behind the near plane (z < -w): the remainder is a quadrilateral.
+  const ShadedVertex a = clip_vertex(0, 0, -3, 1, 10.0);
+  const ShadedVertex b = clip_vertex(1, 0, 0, 1, 0.0);
+  const ShadedVertex c = clip_vertex(0, 1, 0, 1, 0.0);
+  std::vector<ShadedVertex> polygon;
+  ASSERT_EQ(clip_triangle(a, b, c, 1, polygon), ClipOutcome::clipped);
+  ASSERT_EQ(polygon.size(), 4u);
+  for (const ShadedVertex& v : polygon) EXPECT_GE(v.clip.z + v.clip.w, -1e-12);
+  // Edge a -> b meets z = -1 at t = 2/3 from a: varying 10 / 3, x = 2/3.
+  bool found = false;
+  for (const ShadedVertex& v : polygon) {
+    if (std::abs(v.clip.x - 2.0 / 3.0) < 1e-12 && std::abs(v.clip.y) < 1e-12) {
+      EXPECT_NEAR(v.varyings[0], 10.0 / 3.0, 1e-12);
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(clip_triangle(clip_vertex(0, 0, -3, 1, 0), clip_vertex(1, 0, -2, 1, 0), clip_vertex(0, 1, -5, 1, 0), 1,
+                          polygon),
+            ClipOutcome::outside);
+  EXPECT_EQ(clip_triangle(b, c, clip_vertex(1, 1, 0, 1, 0), 1, polygon), ClipOutcome::inside);
+}
+
+// Test programs: the attribute is the clip position (w = 1) or an eye-space
+// position projected by u.mvp; varying 0 is the attribute's x (or a given value).
+void clip_attribute_vert(const glm::dvec3& a, const DrawUniforms&, const TwinVariant&, ShadedVertex& out) {
+  out.clip = {a.x, a.y, a.z, 1.0};
+}
+void eye_attribute_vert(const glm::dvec3& a, const DrawUniforms& u, const TwinVariant&, ShadedVertex& out) {
+  out.clip = u.mvp * glm::dvec4(a, 1.0);
+  out.varyings[0] = a.x;  // the quad's u coordinate is its eye-space x
+}
+glm::dvec4 varying_frag(const double* v, const DrawUniforms&, const TwinVariant&, QuadTextures&) {
+  return {v[0], 0.0, 0.0, 1.0};
+}
+const VertexTwin kClipVert = {"clip.vert", clip_attribute_vert, 0};
+const VertexTwin kEyeVert = {"eye.vert", eye_attribute_vert, 1};
+const FragmentTwin kVaryingFrag = {"varying.frag", varying_frag, 0};
+
+Framebuffer render(DrawState& draw, int width, int height) {
+  PrimitiveList primitives;
+  process_geometry(draw, 0, width, height, primitives);
+  Framebuffer fb(width, height, OutputFormat::exr, glm::dvec4(0.0));
+  std::vector<DrawState> draws;
+  draws.push_back(draw);
+  render_tiles(bin_primitives(primitives, width, height), primitives, draws, fb, 1);
+  return fb;
+}
+
+TEST(CpuClip, TriangleCrossingTheNearPlaneRendersOnlyItsVisiblePart) {
+  // Orthographic (w = 1): z goes from -3 at the left corner to +1 at the
+  // right ones, so the part with z >= -1 (x_d >= -0.5 here) is visible.
+  DrawState draw;
+  draw.vertex = &kClipVert;
+  draw.fragment = &kVaryingFrag;
+  draw.attributes = {{-1.0, -1.0, -3.0}, {1.0, -1.0, 1.0}, {1.0, 1.0, 1.0}, {-1.0, 1.0, -3.0}};
+  draw.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Framebuffer fb = render(draw, 32, 32);
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 32; ++x) {
+      const double xd = (x + 0.5) / 16.0 - 1.0;
+      const double z = -3.0 + 2.0 * (xd + 1.0);
+      if (std::abs(z + 1.0) < 0.1) continue;  // at the cut
+      EXPECT_EQ(fb.color(x, y).a, z > -1.0 ? 1.0 : 0.0) << x << "," << y;
+      if (z > -1.0) {
+        EXPECT_NEAR(fb.depth(x, y), (z + 1.0) / 2.0, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(CpuClip, HugeTriangleIsCutAtTheGuardBandAndStillCoversTheViewport) {
+  DrawState draw;
+  draw.vertex = &kClipVert;
+  draw.fragment = &kVaryingFrag;
+  draw.attributes = {{-1000.0, -1000.0, 0.0}, {3000.0, -1000.0, 0.0}, {-1000.0, 3000.0, 0.0}};
+  draw.triangles = {{0, 1, 2}};
+  Framebuffer fb = render(draw, 32, 32);
+  EXPECT_GT(draw.vertices.size(), 3u);  // clipping made vertices
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 32; ++x) EXPECT_EQ(fb.color(x, y).a, 1.0f) << x << "," << y;
+  }
+}
+
+TEST(CpuInterpolate, TiltedQuadIsPerspectiveCorrect) {
+  // A quad in eye space from (-1, -1, -2) to (1, 1, -6): x runs along it
+  // while depth changes, so the affine and the correct values differ.
+  const glm::dmat4 projection = glm::perspective(glm::radians(60.0), 1.0, 0.5, 20.0);
+  DrawState draw;
+  draw.vertex = &kEyeVert;
+  draw.fragment = &kVaryingFrag;
+  draw.uniforms.mvp = projection;
+  draw.attributes = {{-1.0, -1.0, -2.0}, {1.0, -1.0, -6.0}, {1.0, 1.0, -6.0}, {-1.0, 1.0, -2.0}};
+  draw.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const int size = 64;
+  const Framebuffer fb = render(draw, size, size);
+  const double f = 1.0 / std::tan(glm::radians(30.0));
+  int checked = 0;
+  double worst_affine = 0.0;
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      if (fb.color(x, y).a != 1.0) continue;
+      // The eye ray through the centre meets the plane z = -4 - 2 x.
+      const double xd = (x + 0.5) * 2.0 / size - 1.0;
+      const double dx = xd / f;  // ray (dx t, dy t, -t)
+      const double t = 4.0 / (1.0 - 2.0 * dx);
+      const double expected = dx * t;
+      EXPECT_NEAR(fb.color(x, y).r, expected, 2e-3) << x << "," << y;
+      // Where window x is linear: the affine value.
+      const double x_left = (-1.0 * f / 2.0 + 1.0) * size / 2.0, x_right = (1.0 * f / 6.0 + 1.0) * size / 2.0;
+      const double affine = -1.0 + 2.0 * ((x + 0.5) - x_left) / (x_right - x_left);
+      worst_affine = std::max(worst_affine, std::abs(affine - expected));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 200);
+  EXPECT_GT(worst_affine, 0.1);  // the test would see an affine interpolation
+}
+
+}  // namespace
+}  // namespace sheen::cpu
