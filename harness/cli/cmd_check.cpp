@@ -23,6 +23,7 @@ struct CheckOptions {
   std::vector<std::string> scenes;
   std::string out = "out/check";
   GoldenRoots roots;
+  bool no_envelope = false;  // judge without the goldens' tolerance envelopes
 };
 
 struct CheckContext {
@@ -52,10 +53,14 @@ void judge(CheckContext& ctx, const fs::path& file, SceneCheck& check) {
     write_check_images(dir, scene.format, gpu.image, nullptr, check.tolerances);
     return;
   }
-  check.metrics = compare_images(*golden.image, gpu.image, check.tolerances);
+  // A golden without its envelope (made before envelopes) is judged without
+  // one; `sheen golden --verify` reports the missing file.
+  const ImageF* envelope = golden.envelope && !ctx.options.no_envelope ? &*golden.envelope : nullptr;
+  check.envelope = envelope != nullptr;
+  check.metrics = compare_images(*golden.image, gpu.image, check.tolerances, 3, 0, envelope);
   check.verdict = check.metrics->verdict;
   if (check.verdict != Verdict::pass)
-    write_check_images(dir, scene.format, gpu.image, &*golden.image, check.tolerances);
+    write_check_images(dir, scene.format, gpu.image, &*golden.image, check.tolerances, envelope);
 }
 
 // A failure inside one scene (its file, shaders, compile, GL error, size)
@@ -140,6 +145,8 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--golden", o->roots.golden, "Golden folder")->capture_default_str();
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder that golden/ mirrors")->capture_default_str();
+  cmd->add_flag("--no-envelope", o->no_envelope,
+                "Ignore the goldens' tolerance envelopes (docs/tolerances.md): today's fixed thresholds only");
   add_shader_options(*cmd, o->job);
   add_gpu_options(*cmd, o->job);
   cmd->callback([o, &exit_code] { exit_code = run_check(*o, std::cout); });

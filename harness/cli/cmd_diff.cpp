@@ -21,7 +21,7 @@ namespace {
 constexpr int kFileErrorExit = 4;
 
 struct DiffOptions {
-  std::string reference, result, scene, mask, diff;
+  std::string reference, result, scene, mask, diff, envelope;
   double threshold = 0.0, threshold8 = 0.0, allow_percent = 0.0, hard_cap = 0.0;
   double warn_threshold = 0.0, warn_percent = 0.0;
   int deviation = 0;
@@ -76,32 +76,40 @@ void print_result(const DiffOptions& o, const Tolerances& tol, const CompareResu
   j["reference"] = o.reference;
   j["result"] = o.result;
   j["tolerance"] = tolerances_json(tol);
+  j["envelope"] = o.envelope;  // "" without --envelope
   j["exit_code"] = verdict_exit_code(result.verdict);
   std::cout << j.dump() << '\n';
 }
 
 // Names the file behind an error that compare_images cannot name: a NaN or
 // infinity in the reference, or an invalid tolerance from --scene.
-CompareResult compare_naming_files(const DiffOptions& o, const ImageF& reference,
-                                   const ImageF& result, const Tolerances& tol, int channels) {
+CompareResult compare_naming_files(const DiffOptions& o, const ImageF& reference, const ImageF& result,
+                                   const Tolerances& tol, int channels, const ImageF* envelope) {
   try {
-    return compare_images(reference, result, tol, channels, o.threads);
+    return compare_images(reference, result, tol, channels, o.threads, envelope);
   } catch (const SizeMismatch&) {
     throw;
   } catch (const Error& e) {
-    std::string file = e.code() == ExitCode::input ? o.reference : o.scene;
+    const bool bad_envelope = std::string(e.what()).rfind("envelope", 0) == 0;
+    std::string file = bad_envelope ? o.envelope : e.code() == ExitCode::input ? o.reference : o.scene;
     if (file.empty()) file = "options";
     throw Error(e.code(), file + ": " + e.what());
   }
 }
 
+// --envelope: a one-channel PNG (8-bit k means k/255) or EXR; a PNG or EXR
+// with more channels is a size mismatch (compare_images says so).
+ImageF read_envelope(const DiffOptions& o) { return o.envelope.empty() ? ImageF() : read_image(o.envelope); }
+
 int run_diff(const DiffOptions& o) {
   const Tolerances tol = resolve_tolerances(o);
   const ImageF reference = read_image(o.reference);
   const ImageF result = read_image(o.result);
+  const ImageF envelope = read_envelope(o);
   const int channels = colour_channels(reference, result);
-  const CompareResult compared = compare_naming_files(o, reference, result, tol, channels);
-  if (!o.mask.empty()) write_image(o.mask, error_mask_image(reference, result, tol, channels, o.threads));
+  const CompareResult compared = compare_naming_files(o, reference, result, tol, channels, &envelope);
+  if (!o.mask.empty())
+    write_image(o.mask, error_mask_image(reference, result, tol, channels, o.threads, &envelope));
   if (!o.diff.empty()) write_image(o.diff, difference_image(reference, result, 10.0, channels));
   print_result(o, tol, compared);
   return verdict_exit_code(compared.verdict);
@@ -149,6 +157,9 @@ void add_diff_command(CLI::App& app, int& exit_code) {
   cmd->add_option("B", o->result, "Result image (.png or .exr)")->required();
   add_tolerance_options(*cmd, *o);
   cmd->add_option("--scene", o->scene, "Take the tolerances from this scene file's \"tolerance\" section");
+  cmd->add_option("--envelope", o->envelope,
+                  "Per-pixel tolerance envelope E (one channel, .png k = k/255 or .exr): thresholds become "
+                  "threshold + E(p)");
   cmd->add_option("--mask", o->mask, "Write the error mask (red fail, yellow rescued) here (.png or .exr)");
   cmd->add_option("--diff", o->diff, "Write |A - B| * 10 here (.png or .exr)");
   cmd->add_flag("--json", o->json, "Print the result as one JSON object");

@@ -57,16 +57,26 @@ float add_metrics(RowStats& row, const ImagePair& pair, int x, int y) {
   return e1;
 }
 
+// Pixel p's two thresholds: the scene's, plus the envelope's E(p).
+struct PixelLimits {
+  double threshold, warn_threshold;
+};
+
+PixelLimits pixel_limits(const ImagePair& pair, const Tolerances& tol, int x, int y) {
+  const double e = envelope_at(pair, x, y);
+  return {tol.threshold + e, tol.warn_threshold + e};
+}
+
 // Tier 2 for a pixel failing tier 1 at the lower of the two thresholds.
-void add_residual(RowStats& row, const ImagePair& pair, const Tolerances& tol, int x, int y,
-                  float e1) {
+void add_residual(RowStats& row, const ImagePair& pair, const Tolerances& tol, const PixelLimits& lim, int x,
+                  int y, float e1) {
   const float e2 = position_residual(pair, x, y, tol.position_deviation_px);
-  if (exceeds(e1, tol.threshold)) row.max_residual = std::max(row.max_residual, e2);
-  if (exceeds(e2, tol.threshold)) {
+  if (exceeds(e1, lim.threshold)) row.max_residual = std::max(row.max_residual, e2);
+  if (exceeds(e2, lim.threshold)) {
     ++row.failing;
     row.max_failing = std::max(row.max_failing, e2);
   }
-  if (exceeds(e2, tol.warn_threshold)) {
+  if (exceeds(e2, lim.warn_threshold)) {
     ++row.failing_warn;
     row.max_failing_warn = std::max(row.max_failing_warn, e2);
   }
@@ -84,7 +94,6 @@ void add_nonfinite(RowStats& row, int x, int channel) {
 
 RowStats compare_row(const ImagePair& pair, const Tolerances& tol, int y) {
   RowStats row;
-  const double tier2_from = std::min(tol.threshold, tol.warn_threshold);
   for (int x = 0; x < pair.reference.width; ++x) {
     const int bad_reference = first_nonfinite_channel(pair.reference, x, y, pair.channels);
     if (bad_reference >= 0 && row.bad_reference_x < 0) {
@@ -97,8 +106,9 @@ RowStats compare_row(const ImagePair& pair, const Tolerances& tol, int y) {
       continue;
     }
     const float e1 = add_metrics(row, pair, x, y);
-    if (exceeds(e1, tol.threshold)) ++row.over;
-    if (exceeds(e1, tier2_from)) add_residual(row, pair, tol, x, y, e1);
+    const PixelLimits lim = pixel_limits(pair, tol, x, y);
+    if (exceeds(e1, lim.threshold)) ++row.over;
+    if (exceeds(e1, std::min(lim.threshold, lim.warn_threshold))) add_residual(row, pair, tol, lim, x, y, e1);
   }
   return row;
 }
@@ -188,10 +198,10 @@ const char* verdict_name(Verdict verdict) {
 }
 
 CompareResult compare_images(const ImageF& reference, const ImageF& result,
-                             const Tolerances& tol, int channels, int threads) {
+                             const Tolerances& tol, int channels, int threads, const ImageF* envelope) {
   check_comparable(reference, result, channels);
   check_tolerances(tol);
-  const ImagePair pair{reference, result, channels};
+  const ImagePair pair{reference, result, channels, checked_envelope(envelope, reference)};
   std::vector<RowStats> rows(static_cast<std::size_t>(reference.height));
   parallel_rows(reference.height, threads, [&](int y) { rows[y] = compare_row(pair, tol, y); });
   throw_if_bad_reference(reference, rows);

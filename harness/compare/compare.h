@@ -64,16 +64,24 @@ struct CompareResult {
 };
 
 // Compares the first `channels` channels. threads = 0: hardware_concurrency.
-// Throws SizeMismatch for unequal width/height or too few channels,
-// Error(input) naming the pixel for a NaN or infinity in the reference, and
-// Error(usage) for channels < 1, threads < 0 or negative tolerances.
+// `envelope` (docs/tolerances.md, "Tolerance envelope"): one channel, the
+// reference's size; pixel p's threshold and warn_threshold become
+// threshold + E(p), warn_threshold + E(p) in tier 1 and tier 2 (hard cap and
+// allowances unchanged). Null or empty: no envelope.
+// Throws SizeMismatch for unequal width/height, too few channels or a
+// mismatched envelope, Error(input) naming the pixel for a NaN or infinity in
+// the reference or a bad envelope value, and Error(usage) for channels < 1,
+// threads < 0 or negative tolerances.
 CompareResult compare_images(const ImageF& reference, const ImageF& result,
-                             const Tolerances& tol, int channels = 3, int threads = 0);
+                             const Tolerances& tol, int channels = 3, int threads = 0,
+                             const ImageF* envelope = nullptr);
 
-// RGB: pixels failing after tier 2 (at tol.threshold) pure red, tier-1
-// failures rescued by tier 2 yellow, the others the reference's luma * 0.3.
+// RGB: pixels failing after tier 2 (at tol.threshold + E(p)) pure red,
+// tier-1 failures rescued by tier 2 yellow, the others the reference's
+// luma * 0.3.
 ImageF error_mask_image(const ImageF& reference, const ImageF& result,
-                        const Tolerances& tol, int channels = 3, int threads = 0);
+                        const Tolerances& tol, int channels = 3, int threads = 0,
+                        const ImageF* envelope = nullptr);
 
 // RGB: |reference - result| * scale, clamped to [0,1]; non-finite -> 1.
 // Output channel k shows compared channel min(k, channels - 1).

@@ -38,10 +38,10 @@ void mask_pixel(ImageF& mask, const ImagePair& pair, const Tolerances& tol, int 
 }  // namespace
 
 ImageF error_mask_image(const ImageF& reference, const ImageF& result, const Tolerances& tol,
-                        int channels, int threads) {
+                        int channels, int threads, const ImageF* envelope) {
   check_comparable(reference, result, channels);
   check_tolerances(tol);
-  const ImagePair pair{reference, result, channels};
+  const ImagePair pair{reference, result, channels, checked_envelope(envelope, reference)};
   ImageF mask(reference.width, reference.height, 3);
   parallel_rows(reference.height, threads, [&](int y) {
     for (int x = 0; x < reference.width; ++x) mask_pixel(mask, pair, tol, x, y);

@@ -45,6 +45,21 @@ void check_comparable(const ImageF& reference, const ImageF& result, int channel
   }
 }
 
+const ImageF* checked_envelope(const ImageF* envelope, const ImageF& reference) {
+  if (envelope == nullptr || envelope->empty()) return nullptr;
+  if (envelope->channels != 1 || envelope->width != reference.width || envelope->height != reference.height)
+    throw SizeMismatch(fmt::format("envelope is {}, reference is {}; an envelope needs one channel and the same size",
+                                   describe(*envelope), describe(reference)));
+  for (int y = 0; y < envelope->height; ++y) {
+    for (int x = 0; x < envelope->width; ++x) {
+      const float e = envelope->at(x, y);
+      if (!(e >= 0.0f && std::isfinite(e)))
+        throw Error(ExitCode::input, fmt::format("envelope pixel ({},{}) is {}; it must be finite and >= 0", x, y, e));
+    }
+  }
+  return envelope;
+}
+
 void check_tolerances(const Tolerances& tol) {
   auto require = [](bool ok, const char* key, const char* what) {
     if (!ok) throw Error(ExitCode::usage, fmt::format("tolerance.{}: {}", key, what));
@@ -77,8 +92,9 @@ float position_residual(const ImagePair& pair, int x, int y, int radius) {
 }
 
 PixelClass classify_pixel(const ImagePair& pair, int x, int y, double threshold, int radius) {
-  if (!exceeds(tier1_error(pair, x, y), threshold)) return PixelClass::pass;
-  if (!exceeds(position_residual(pair, x, y, radius), threshold)) return PixelClass::rescued;
+  const double limit = threshold + envelope_at(pair, x, y);
+  if (!exceeds(tier1_error(pair, x, y), limit)) return PixelClass::pass;
+  if (!exceeds(position_residual(pair, x, y, radius), limit)) return PixelClass::rescued;
   return PixelClass::failing;
 }
 

@@ -15,12 +15,23 @@ inline bool exceeds(double error, double limit) { return error > limit + kTolera
 struct ImagePair {
   const ImageF& reference;
   const ImageF& result;
-  int channels;  // the first `channels` channels are compared
+  int channels;            // the first `channels` channels are compared
+  const ImageF* envelope;  // per-pixel tolerance envelope (one channel) or null
 };
 
 // Throws SizeMismatch for unequal width/height, fewer than `channels`
 // channels or empty images; Error(usage) for channels < 1.
 void check_comparable(const ImageF& reference, const ImageF& result, int channels);
+
+// The envelope to use: null for null or empty (no envelope, today's model).
+// Throws SizeMismatch unless it has one channel and the reference's size,
+// Error(input) naming the pixel of a negative or non-finite value.
+const ImageF* checked_envelope(const ImageF* envelope, const ImageF& reference);
+
+// E(p), 0 without an envelope: the thresholds of p are threshold + E(p).
+inline float envelope_at(const ImagePair& pair, int x, int y) {
+  return pair.envelope != nullptr ? pair.envelope->at(x, y) : 0.0f;
+}
 
 // Throws Error(usage) naming the scene key (tolerance.*) of a negative value
 // (NaN fails every check too); a percent over 100 simply allows every pixel.
@@ -42,7 +53,8 @@ float position_residual(const ImagePair& pair, int x, int y, int radius);
 
 enum class PixelClass { pass, rescued, failing };
 
-// The pixel's fate at one threshold: passes tier 1, rescued by tier 2, or fails.
+// The pixel's fate at one threshold (+ E(p)): passes tier 1, rescued by
+// tier 2, or fails.
 PixelClass classify_pixel(const ImagePair& pair, int x, int y, double threshold, int radius);
 
 }  // namespace sheen

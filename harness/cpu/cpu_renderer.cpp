@@ -47,7 +47,7 @@ ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptio
 
   // glClear (17.4.3): background colour with alpha 0, depth 1.
   cpu::Framebuffer fb(scene.width, scene.height, scene.format, glm::dvec4(scene.background_color, 0.0));
-  cpu::render_tiles(bins, primitives, draws, fb, thread_count(options));
+  cpu::render_tiles(bins, primitives, draws, fb, thread_count(options), options.texture_model);
   return fb.take_image();
 }
 

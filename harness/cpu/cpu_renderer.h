@@ -7,6 +7,7 @@
 #include <string>
 
 #include "assets/asset_library.h"
+#include "cpu/texture_model.h"
 #include "image/image_buf.h"
 #include "scene/scene.h"
 
@@ -14,11 +15,14 @@ namespace sheen {
 
 struct CpuRenderOptions {
   int threads = 0;  // 0: std::thread::hardware_concurrency()
+  // The goldens are `exact`; the others feed the tolerance envelope
+  // (cpu/tolerance_envelope.h).
+  TextureModel texture_model = TextureModel::exact;
 };
 
 // Version of the reference (rasteriser + sampler + twins); goldens record it.
 // Bump it whenever a change can alter any output pixel.
-inline constexpr const char* kCpuReferenceVersion = "1";
+inline constexpr const char* kCpuReferenceVersion = "2";
 
 // Renders scene with the twins of scene.vertex_shader / scene.fragment_shader
 // (by file name: "torus.vert", "06_bump_lit.frag", ...). Error(ExitCode::input)

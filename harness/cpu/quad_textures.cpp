@@ -50,7 +50,7 @@ void QuadTextures::resolve(int stage, unsigned fragments) {
   if (c.cube) {
     if (textures_->cube == nullptr) fail("cube map unit not bound");
     for (int k = 0; k < 4; ++k) {
-      if (fragments & (1u << k)) c.result[k] = sample_cube(*textures_->cube, c.coord[k], c.coord);
+      if (fragments & (1u << k)) c.result[k] = sample_cube(*textures_->cube, c.coord[k], c.coord, model_);
     }
     return;
   }
@@ -61,9 +61,9 @@ void QuadTextures::resolve(int stage, unsigned fragments) {
   const glm::dvec2 dx = glm::dvec2(c.coord[1] - c.coord[0]);
   const glm::dvec2 dy = glm::dvec2(c.coord[2] - c.coord[0]);
   const Image8& level0 = mips->levels[0];
-  const double lambda = lod_lambda({level0.width, level0.height}, dx, dy);
+  const double lambda = lod_lambda({level0.width, level0.height}, dx, dy, model_);
   for (int k = 0; k < 4; ++k) {
-    if (fragments & (1u << k)) c.result[k] = sample_mipmapped(*mips, Wrap::repeat, glm::dvec2(c.coord[k]), lambda);
+    if (fragments & (1u << k)) c.result[k] = sample_mipmapped(*mips, Wrap::repeat, glm::dvec2(c.coord[k]), lambda, model_);
   }
 }
 

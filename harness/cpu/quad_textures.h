@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include "assets/texture_data.h"
+#include "cpu/texture_model.h"
 
 namespace sheen::cpu {
 
@@ -30,6 +31,8 @@ struct BoundTextures {
 class QuadTextures {
  public:
   static constexpr int kMaxCalls = 8;
+
+  explicit QuadTextures(TextureModel model = TextureModel::exact) : model_(model) {}
 
   void bind(const BoundTextures* textures) { textures_ = textures; }
 
@@ -52,6 +55,7 @@ class QuadTextures {
   };
   glm::dvec4 call(int unit, bool cube, const glm::dvec3& coord);
 
+  TextureModel model_;
   const BoundTextures* textures_ = nullptr;
   std::array<Call, kMaxCalls> calls_{};
   int stage_ = 0;

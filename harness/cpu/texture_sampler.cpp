@@ -1,5 +1,6 @@
 #include "cpu/texture_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -36,6 +37,36 @@ glm::dvec2 level_size(const Image8& level) {
   return {static_cast<double>(level.width), static_cast<double>(level.height)};
 }
 
+// x in [0, 1] rounded to the nearest multiple of 1/256: an 8-bit filter weight.
+double weight8(double x) { return floor_of(x * 256.0 + 0.5) / 256.0; }
+
+// Each channel rounded to the nearest k/255, as a unorm8 filter result.
+glm::dvec4 round_unorm8(const glm::dvec4& v) {
+  glm::dvec4 r;
+  for (int c = 0; c < 4; ++c) r[c] = floor_of(std::clamp(v[c], 0.0, 1.0) * 255.0 + 0.5) * kByte;
+  return r;
+}
+
+// 8.14.1's bounds on f(x,y): max{m_u, m_v} or m_u + m_v.
+double rho_bound(const glm::dvec2& dx, const glm::dvec2& dy, TextureModel model) {
+  const double mu = std::max(std::abs(dx.x), std::abs(dy.x));
+  const double mv = std::max(std::abs(dx.y), std::abs(dy.y));
+  return model == TextureModel::lod_lower_bound ? std::max(mu, mv) : mu + mv;
+}
+
+glm::dvec4 filter_levels(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda,
+                         TextureModel model) {
+  if (!(lambda > 0.0)) return sample_bilinear(mips.levels[0], wrap, st, model);  // also NaN
+  const int q = static_cast<int>(mips.levels.size()) - 1;
+  if (lambda >= q) return sample_bilinear(mips.levels[q], wrap, st, model);
+  const double d1 = floor_of(lambda);
+  const double f = model == TextureModel::filter_unorm8 ? weight8(lambda - d1) : lambda - d1;
+  const auto level = static_cast<std::size_t>(d1);
+  const glm::dvec4 t1 = sample_bilinear(mips.levels[level], wrap, st, model);
+  const glm::dvec4 t2 = sample_bilinear(mips.levels[level + 1], wrap, st, model);
+  return (1.0 - f) * t1 + f * t2;
+}
+
 }  // namespace
 
 glm::dvec4 fetch_texel(const Image8& level, int i, int j) {
@@ -48,11 +79,12 @@ glm::dvec4 fetch_texel(const Image8& level, int i, int j) {
   }
 }
 
-glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st) {
+glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st, TextureModel model) {
   const double u = st.s * level.width - 0.5, v = st.t * level.height - 0.5;
   if (!(std::abs(u) < kMaxTexelCoordinate && std::abs(v) < kMaxTexelCoordinate)) return glm::dvec4(0.0);
   const double fu = floor_of(u), fv = floor_of(v);
-  const double alpha = u - fu, beta = v - fv;
+  const bool weights8 = model == TextureModel::filter_unorm8;
+  const double alpha = weights8 ? weight8(u - fu) : u - fu, beta = weights8 ? weight8(v - fv) : v - fv;
   const int i0 = wrap_index(fu, level.width, wrap), j0 = wrap_index(fv, level.height, wrap);
   const bool repeat = wrap == Wrap::repeat;  // then wrap(x + 1) = (wrap(x) + 1) mod size
   const int i1 = repeat ? (i0 + 1 == level.width ? 0 : i0 + 1) : wrap_index(fu + 1.0, level.width, wrap);
@@ -70,29 +102,26 @@ glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st)
   return result;
 }
 
-double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy) {
+double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
+                  TextureModel model) {
   const glm::dvec2 dx = dst_dx * size0, dy = dst_dy * size0;
+  if (model == TextureModel::lod_lower_bound || model == TextureModel::lod_upper_bound)
+    return std::log2(rho_bound(dx, dy, model));
   // log2(rho) = log2(rho^2) / 2: one logarithm, no square root.
   const double rho2 = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
   return 0.5 * std::log2(rho2);
 }
 
-glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda) {
-  if (!(lambda > 0.0)) return sample_bilinear(mips.levels[0], wrap, st);  // also NaN
-  const int q = static_cast<int>(mips.levels.size()) - 1;
-  if (lambda >= q) return sample_bilinear(mips.levels[q], wrap, st);
-  const double d1 = floor_of(lambda);
-  const double f = lambda - d1;
-  const auto level = static_cast<std::size_t>(d1);
-  const glm::dvec4 t1 = sample_bilinear(mips.levels[level], wrap, st);
-  const glm::dvec4 t2 = sample_bilinear(mips.levels[level + 1], wrap, st);
-  return (1.0 - f) * t1 + f * t2;
+glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda,
+                            TextureModel model) {
+  const glm::dvec4 filtered = filter_levels(mips, wrap, st, lambda, model);
+  return model == TextureModel::filter_unorm8 ? round_unorm8(filtered) : filtered;
 }
 
 glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, const glm::dvec2& dst_dx,
-                     const glm::dvec2& dst_dy) {
-  const double lambda = lod_lambda(level_size(mips.levels[0]), dst_dx, dst_dy);
-  return sample_mipmapped(mips, wrap, st, lambda);
+                     const glm::dvec2& dst_dy, TextureModel model) {
+  const double lambda = lod_lambda(level_size(mips.levels[0]), dst_dx, dst_dy, model);
+  return sample_mipmapped(mips, wrap, st, lambda, model);
 }
 
 FaceAxes face_axes(int face, const glm::dvec3& r) {
@@ -113,11 +142,11 @@ glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3
 }
 
 glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
-                       const std::array<glm::dvec3, 4>& quad) {
+                       const std::array<glm::dvec3, 4>& quad, TextureModel model) {
   const CubeFaceCoord c = select_cube_face(direction);
   const glm::dvec2 dx = face_coord_derivative(c.face, direction, quad[1] - quad[0]);
   const glm::dvec2 dy = face_coord_derivative(c.face, direction, quad[2] - quad[0]);
-  return sample_2d(mips[c.face], Wrap::clamp_to_edge, {c.s, c.t}, dx, dy);
+  return sample_2d(mips[c.face], Wrap::clamp_to_edge, {c.s, c.t}, dx, dy, model);
 }
 
 }  // namespace sheen::cpu

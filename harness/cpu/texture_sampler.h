@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "assets/texture_data.h"
+#include "cpu/texture_model.h"
 #include "image/image_buf.h"
 
 namespace sheen::cpu {
@@ -21,23 +22,34 @@ glm::dvec4 fetch_texel(const Image8& level, int i, int j);
 // 8.14.2, LINEAR on one level: u = s * w, i0 = wrap(floor(u - 1/2)),
 // i1 = wrap(i0 + 1), alpha = frac(u - 1/2) (likewise t, j, beta), the four
 // texels weighted (1-a)(1-b), a(1-b), (1-a)b, ab. REPEAT wraps mod size,
-// CLAMP_TO_EDGE clamps to [0, size - 1].
-glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st);
+// CLAMP_TO_EDGE clamps to [0, size - 1]. TextureModel::filter_unorm8 rounds
+// alpha and beta to the nearest multiple of 1/256 (8.14.2 leaves the filter's
+// precision to the implementation; 8 bits of sub-texel precision is the
+// common minimum); the sum itself is not rounded here (sample_mipmapped does).
+glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st,
+                           TextureModel model = TextureModel::exact);
 
-// 8.14.1: lambda = log2(rho), rho = max(sqrt(ux^2 + vx^2), sqrt(uy^2 + vy^2))
-// with (ux, vx) = d(s,t)/dx * size0 and (uy, vy) = d(s,t)/dy * size0.
-// rho = 0 gives -infinity (magnification).
-double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy);
+// 8.14.1: lambda = log2(rho) with (ux, vx) = d(s,t)/dx * size0 and
+// (uy, vy) = d(s,t)/dy * size0. exact and filter_unorm8 use equation 8.7,
+// rho = max(sqrt(ux^2 + vx^2), sqrt(uy^2 + vy^2)). The spec lets f(x,y)
+// replace rho if max{m_u, m_v} <= f <= m_u + m_v, m_u = max(|ux|, |uy|),
+// m_v = max(|vx|, |vy|): lod_lower_bound takes f = max{m_u, m_v},
+// lod_upper_bound f = m_u + m_v. rho = 0 gives -infinity (magnification).
+double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
+                  TextureModel model = TextureModel::exact);
 
 // 8.14 and 8.14.3: lambda <= 0 (c = 0 for mag LINEAR with a mipmapped min
 // filter) magnifies: LINEAR on level 0. Otherwise LINEAR_MIPMAP_LINEAR:
 // with q the last level, lambda >= q reads level q alone; else levels
 // d1 = floor(lambda), d2 = d1 + 1, blended (1 - frac) * t1 + frac * t2.
-glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda);
+// filter_unorm8 also puts frac on the 1/256 grid and rounds the result to
+// k/255 per channel, as a filter unit that returns unorm8 does.
+glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda,
+                            TextureModel model = TextureModel::exact);
 
 // A 2D texture lookup with explicit derivatives of (s, t).
 glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, const glm::dvec2& dst_dx,
-                     const glm::dvec2& dst_dy);
+                     const glm::dvec2& dst_dy, TextureModel model = TextureModel::exact);
 
 // Table 8.19's (sc, tc, ma) of direction r for `face`, with ma signed so
 // that it is positive for the directions that select that face; linear in r.
@@ -59,8 +71,9 @@ glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3
 // d/dx = quad[1] - quad[0], d/dy = quad[2] - quad[0] (rasterizer.h's order),
 // so each fragment has its own level of detail even where the quad spans two
 // faces. (llvmpipe does the same; the finite differences of the four
-// directions projected onto one face are the other common choice.)
+// directions projected onto one face are the other common choice.) The
+// model's bounds on rho apply to these face coordinates' derivatives.
 glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
-                       const std::array<glm::dvec3, 4>& quad);
+                       const std::array<glm::dvec3, 4>& quad, TextureModel model = TextureModel::exact);
 
 }  // namespace sheen::cpu

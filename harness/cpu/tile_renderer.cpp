@@ -44,12 +44,12 @@ void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives
 }  // namespace
 
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
-                  Framebuffer& fb, int threads) {
+                  Framebuffer& fb, int threads, TextureModel model) {
   std::atomic<int> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
-    QuadTextures textures;
+    QuadTextures textures(model);
     std::vector<glm::ivec2> fragments;  // reused: no allocation per line
     try {
       for (int tile = next++; tile < bins.count(); tile = next++) {

@@ -7,11 +7,12 @@
 #include "cpu/draw_state.h"
 #include "cpu/framebuffer.h"
 #include "cpu/primitives.h"
+#include "cpu/texture_model.h"
 #include "cpu/tiles.h"
 
 namespace sheen::cpu {
 
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
-                  Framebuffer& fb, int threads);
+                  Framebuffer& fb, int threads, TextureModel model = TextureModel::exact);
 
 }  // namespace sheen::cpu

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kArtefacts[] = {"gpu.png", "gpu.exr", "golden.png", "golden.exr",
-                                      "mask.png", "diff.png", "result.json"};
+                                      "mask.png", "diff.png", "envelope.png", "result.json"};
 
 }  // namespace
 
@@ -37,6 +37,7 @@ nlohmann::json scene_check_json(const SceneCheck& c) {
           {"status", c.status},
           {"metrics", c.metrics ? nlohmann::json(*c.metrics) : nlohmann::json()},
           {"tolerances", tolerances_json(c.tolerances)},
+          {"envelope", c.envelope},
           {"ms", c.ms}};
 }
 
@@ -67,14 +68,15 @@ void write_json_file(const fs::path& file, const nlohmann::json& doc) {
 }
 
 void write_check_images(const fs::path& dir, OutputFormat format, const ImageF& gpu, const ImageF* golden,
-                        const Tolerances& tol) {
+                        const Tolerances& tol, const ImageF* envelope) {
   make_output_dir(dir);
   const std::string ext = format == OutputFormat::exr ? ".exr" : ".png";
   write_image(dir / ("gpu" + ext), keep_channels(gpu, std::min(gpu.channels, 3)));
   if (!golden) return;
   write_image(dir / ("golden" + ext), *golden);
-  write_image(dir / "mask.png", error_mask_image(*golden, gpu, tol));
+  write_image(dir / "mask.png", error_mask_image(*golden, gpu, tol, 3, 0, envelope));
   write_image(dir / "diff.png", difference_image(*golden, gpu));
+  if (envelope != nullptr) write_image(dir / "envelope.png", *envelope);
 }
 
 void clear_check_artefacts(const fs::path& dir) {

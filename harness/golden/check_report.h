@@ -21,6 +21,7 @@ struct SceneCheck {
   bool missing_golden = false;
   std::optional<CompareResult> metrics;
   Tolerances tolerances;
+  bool envelope = false;  // the golden's tolerance envelope was used
   double ms = 0.0;  // the GPU render, wall clock
 };
 
@@ -37,10 +38,11 @@ std::string check_detail(const SceneCheck& check);
 void write_json_file(const std::filesystem::path& file, const nlohmann::json& doc);
 
 // The artefacts of a non-PASS scene in `dir`: gpu.EXT and golden.EXT (EXT
-// the scene's format; golden may be null), mask.png, diff.png (|golden - gpu|
-// * 10). Creates dir.
+// the scene's format; golden may be null), mask.png (under the envelope, if
+// any), diff.png (|golden - gpu| * 10), envelope.png (the envelope used, if
+// any). Creates dir.
 void write_check_images(const std::filesystem::path& dir, OutputFormat format, const ImageF& gpu,
-                        const ImageF* golden, const Tolerances& tol);
+                        const ImageF* golden, const Tolerances& tol, const ImageF* envelope = nullptr);
 
 // Removes what an earlier run left for this scene, so that a now-passing
 // scene leaves no stale artefacts (only the file names above are touched).

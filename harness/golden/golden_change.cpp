@@ -42,6 +42,15 @@ Tolerances exact_tolerances() {
   return tol;
 }
 
+std::string envelope_summary(const ImageF* old_envelope, const ImageF& new_envelope) {
+  if (old_envelope == nullptr) return "envelope missing";
+  if (old_envelope->width != new_envelope.width || old_envelope->height != new_envelope.height)
+    return "envelope resized";
+  const CompareResult r = compare_images(*old_envelope, new_envelope, exact_tolerances(), 1);
+  return r.pixels_over_threshold == 0 ? "envelope unchanged"
+                                      : fmt::format("envelope: {} pixels changed", r.pixels_over_threshold);
+}
+
 std::string change_summary(const ImageF& old_image, const ImageF& new_image, const Tolerances& scene_tol,
                            const nlohmann::json& old_sidecar, const nlohmann::json& new_sidecar) {
   return pixel_summary(old_image, new_image, scene_tol) + "; " + sidecar_summary(old_sidecar, new_sidecar);

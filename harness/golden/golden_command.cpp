@@ -4,6 +4,7 @@
 
 #include "assets/asset_library.h"
 #include "cpu/cpu_renderer.h"
+#include "cpu/tolerance_envelope.h"
 #include "golden/golden_change.h"
 #include "golden/golden_hash.h"
 #include "golden/golden_sidecar.h"
@@ -17,7 +18,8 @@ namespace {
 struct Fresh {
   Scene scene;
   GoldenPaths paths;
-  ImageF image;  // stored form
+  ImageF image;     // stored form
+  ImageF envelope;  // stored form (golden_store.h's stored_envelope)
   nlohmann::json sidecar;
 };
 
@@ -25,8 +27,10 @@ Fresh render_fresh(const std::filesystem::path& file, const GoldenRoots& roots, 
   Fresh f;
   f.scene = load_scene(file);
   f.paths = golden_paths(file, f.scene.format, roots);
-  f.image = stored_form(render_cpu(f.scene, assets), f.scene.format);
-  f.sidecar = make_sidecar(f.paths, f.scene, f.image, assets_hash(f.scene, assets));
+  const ImageF exact = render_cpu(f.scene, assets);
+  f.image = stored_form(exact, f.scene.format);
+  f.envelope = stored_envelope(render_tolerance_envelope(f.scene, assets, exact, {}));
+  f.sidecar = make_sidecar(f.paths, f.scene, f.image, assets_hash(f.scene, assets), &f.envelope);
   return f;
 }
 
@@ -36,7 +40,7 @@ void print_line(std::ostream& out, const std::string& relative, const std::strin
 
 // Returns false when the scene's golden does not verify.
 bool verify_one(const Fresh& f, std::ostream& out) {
-  const auto problems = verify_golden(f.paths, f.image, f.sidecar);
+  const auto problems = verify_golden(f.paths, f.image, f.sidecar, &f.envelope);
   print_line(out, f.paths.relative, problems.empty() ? "ok" : "MISMATCH");
   for (const auto& p : problems) out << "    " << p << "\n";
   return problems.empty();
@@ -47,18 +51,20 @@ bool store_one(const Fresh& f, bool update, std::ostream& out) {
   const StoredGolden old = read_golden(f.paths);
   const std::string text = sidecar_text(f.sidecar);
   if (!old.image) {
-    write_golden(f.paths, f.image, text);
+    write_golden(f.paths, f.image, text, &f.envelope);
     print_line(out, f.paths.relative, "new -> " + f.paths.image.string());
     return true;
   }
-  if (same_pixels(*old.image, f.image) && old.sidecar_text == text) {
+  const bool same_envelope = old.envelope && same_pixels(*old.envelope, f.envelope);
+  if (same_pixels(*old.image, f.image) && old.sidecar_text == text && same_envelope) {
     print_line(out, f.paths.relative, "unchanged");
     return true;
   }
   const nlohmann::json old_sidecar =
       old.sidecar_text ? nlohmann::json::parse(*old.sidecar_text, nullptr, false) : nlohmann::json();
-  const std::string summary = change_summary(*old.image, f.image, f.scene.tolerances, old_sidecar, f.sidecar);
-  if (update) write_golden(f.paths, f.image, text);
+  const std::string summary = change_summary(*old.image, f.image, f.scene.tolerances, old_sidecar, f.sidecar) +
+                              "; " + envelope_summary(old.envelope ? &*old.envelope : nullptr, f.envelope);
+  if (update) write_golden(f.paths, f.image, text, &f.envelope);
   print_line(out, f.paths.relative, (update ? "updated: " : "changed (not written): ") + summary);
   return update;
 }

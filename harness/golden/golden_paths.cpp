@@ -37,6 +37,8 @@ GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const 
   paths.image += format == OutputFormat::exr ? ".exr" : ".png";
   paths.sidecar = roots.golden / stem;
   paths.sidecar += ".json";
+  paths.envelope = roots.golden / stem;
+  paths.envelope += ".envelope.png";
   return paths;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Where a scene's golden lives: golden/ mirrors scenes/, so
 // scenes/tasks/02_diffuse.json -> golden/tasks/02_diffuse.png (.exr for float
-// scenes) + golden/tasks/02_diffuse.json (the sidecar). docs/golden.md.
+// scenes) + golden/tasks/02_diffuse.json (the sidecar) +
+// golden/tasks/02_diffuse.envelope.png (the tolerance envelope). docs/golden.md.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct GoldenPaths {
   std::string relative;              // "tasks/02_diffuse": scene path under the root, no extension
   std::filesystem::path image;       // golden/tasks/02_diffuse.png or .exr
   std::filesystem::path sidecar;     // golden/tasks/02_diffuse.json
+  std::filesystem::path envelope;    // golden/tasks/02_diffuse.envelope.png (tolerance envelope)
 };
 
 // Error(input) if scene_file is not under roots.scenes.

@@ -26,18 +26,20 @@ ImageStats image_stats(const ImageF& image) {
 }
 
 nlohmann::json make_sidecar(const GoldenPaths& paths, const Scene& scene, const ImageF& stored,
-                            const std::string& assets_hash) {
+                            const std::string& assets_hash, const ImageF* envelope) {
   const ImageStats stats = image_stats(stored);
   std::string scene_rel = paths.relative + paths.scene_file.extension().string();
-  return {{"scene", scene_rel},
-          {"scene_hash", file_hash(paths.scene_file)},
-          {"assets_hash", assets_hash},
-          {"twin_version", kCpuReferenceVersion},
-          {"sheen_version", SHEEN_VERSION},
-          {"width", scene.width},
-          {"height", scene.height},
-          {"stats", {{"mean", stats.mean}, {"min", stats.min}, {"max", stats.max}}},
-          {"image_hash", hash_hex(content_hash(stored))}};
+  nlohmann::json sidecar = {{"scene", scene_rel},
+                            {"scene_hash", file_hash(paths.scene_file)},
+                            {"assets_hash", assets_hash},
+                            {"twin_version", kCpuReferenceVersion},
+                            {"sheen_version", SHEEN_VERSION},
+                            {"width", scene.width},
+                            {"height", scene.height},
+                            {"stats", {{"mean", stats.mean}, {"min", stats.min}, {"max", stats.max}}},
+                            {"image_hash", hash_hex(content_hash(stored))}};
+  if (envelope != nullptr) sidecar["envelope_hash"] = hash_hex(content_hash(*envelope));
+  return sidecar;
 }
 
 std::string sidecar_text(const nlohmann::json& sidecar) { return sidecar.dump(2) + "\n"; }

@@ -21,9 +21,10 @@ struct ImageStats {
 ImageStats image_stats(const ImageF& image);
 
 // scene, scene_hash, assets_hash, twin_version, sheen_version, width, height,
-// stats, image_hash. `stored` is the image as the golden file holds it.
+// stats, image_hash, and envelope_hash when `envelope` is given. `stored` is
+// the image as the golden file holds it, `envelope` the stored_envelope form.
 nlohmann::json make_sidecar(const GoldenPaths& paths, const Scene& scene, const ImageF& stored,
-                            const std::string& assets_hash);
+                            const std::string& assets_hash, const ImageF* envelope = nullptr);
 
 // The sidecar file's exact text: 2-space indent, sorted keys, final newline.
 std::string sidecar_text(const nlohmann::json& sidecar);

@@ -37,13 +37,18 @@ TEST(CheckCli, VisiblyDifferentGoldenFailsWithArtefacts) {
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("golden --update"), std::string::npos) << r.output;
-  for (const char* name : {"gpu.png", "golden.png", "mask.png", "diff.png", "result.json"})
+  for (const char* name : {"gpu.png", "golden.png", "mask.png", "diff.png", "envelope.png", "result.json"})
     EXPECT_TRUE(fs::exists(w.out() / "tiny" / name)) << name;
   const nlohmann::json result = nlohmann::json::parse(read_file(w.out() / "tiny/result.json"));
   EXPECT_EQ(result["verdict"], "FAIL");
   EXPECT_GT(result["metrics"]["pixels_failing"].get<int>(), 0);
   EXPECT_TRUE(result.contains("driver"));
   EXPECT_TRUE(result.contains("tolerances"));
+  EXPECT_EQ(result["envelope"], true);
+  const RunResult plain = w.sheen("check", out_arg(w) + " --no-envelope " + scene.string());
+  EXPECT_EQ(plain.code, 1) << plain.output;
+  EXPECT_FALSE(fs::exists(w.out() / "tiny/envelope.png"));
+  EXPECT_EQ(nlohmann::json::parse(read_file(w.out() / "tiny/result.json"))["envelope"], false);
 }
 
 TEST(CheckCli, MissingGoldenFailsAndSaysHowToMakeIt) {

@@ -399,5 +399,69 @@ TEST(CompareCli, SizeMismatchAndFileErrorExitCodes) {
   EXPECT_EQ(file.err.find('\n'), file.err.size() - 1) << "one line: " << file.err;
 }
 
+// A flat image with one pixel off by 10/255; thresholds 4/255, no WARN tier.
+struct OffPixel {
+  ImageF ref = flat(20, 20, 0.5f);
+  ImageF res = flat(20, 20, 0.5f);
+  Tolerances tol;
+  OffPixel() {
+    res.at(7, 9, 1) += 10.0f / 255.0f;
+    tol.warn_threshold = tol.threshold;
+    tol.warn_failing_percent = 0.0;
+  }
+};
+
+TEST(CompareEnvelope, EnvelopeAtThePixelRescuesIt) {
+  const OffPixel p;
+  const CompareResult without = compare_images(p.ref, p.res, p.tol);
+  EXPECT_EQ(without.verdict, Verdict::fail);
+  EXPECT_EQ(without.pixels_failing, 1);
+  ImageF envelope(20, 20, 1, 0.0f);
+  envelope.at(7, 9) = 8.0f / 255.0f;  // 4/255 + 8/255 >= 10/255
+  const CompareResult with = compare_images(p.ref, p.res, p.tol, 3, 0, &envelope);
+  EXPECT_EQ(with.verdict, Verdict::pass);
+  EXPECT_EQ(with.pixels_over_threshold, 0);
+  EXPECT_EQ(with.pixels_failing, 0);
+  EXPECT_FLOAT_EQ(static_cast<float>(with.max_error), 10.0f / 255.0f);  // metrics unchanged
+  const ImageF mask = error_mask_image(p.ref, p.res, p.tol, 3, 1, &envelope);
+  EXPECT_NE(mask.at(7, 9, 1), 0.0f);  // not red
+  EXPECT_EQ(error_mask_image(p.ref, p.res, p.tol).at(7, 9, 1), 0.0f);  // red without
+  envelope.at(7, 9) = 5.0f / 255.0f;  // 9/255: not enough
+  EXPECT_EQ(compare_images(p.ref, p.res, p.tol, 3, 0, &envelope).verdict, Verdict::fail);
+  envelope.at(7, 9) = 0.0f;
+  envelope.at(8, 9) = 8.0f / 255.0f;  // a neighbour's envelope does not count
+  EXPECT_EQ(compare_images(p.ref, p.res, p.tol, 3, 0, &envelope).verdict, Verdict::fail);
+}
+
+TEST(CompareEnvelope, EmptyEnvelopeIsNoEnvelopeAndMismatchesThrow) {
+  const OffPixel p;
+  const ImageF none;
+  EXPECT_EQ(compare_images(p.ref, p.res, p.tol, 3, 0, &none).pixels_failing, 1);
+  const ImageF small(20, 19, 1, 1.0f), rgb(20, 20, 3, 1.0f);
+  EXPECT_THROW(compare_images(p.ref, p.res, p.tol, 3, 0, &small), SizeMismatch);
+  EXPECT_THROW(compare_images(p.ref, p.res, p.tol, 3, 0, &rgb), SizeMismatch);
+  EXPECT_THROW(error_mask_image(p.ref, p.res, p.tol, 3, 0, &small), SizeMismatch);
+  ImageF negative(20, 20, 1, 0.0f);
+  negative.at(1, 2) = -0.5f;
+  EXPECT_THROW(compare_images(p.ref, p.res, p.tol, 3, 0, &negative), Error);
+}
+
+TEST(CompareEnvelope, DiffEnvelopeOption) {
+  const auto dir = test_dir();
+  const OffPixel p;
+  const std::string a = png(dir, "a.png", p.ref), b = png(dir, "b.png", p.res);
+  Image8 envelope(20, 20, 1, 0);
+  envelope.at(7, 9) = 8;  // 8/255
+  write_png(dir / "e.png", envelope);
+  const std::string strict = " --warn-threshold " + std::to_string(p.tol.threshold) + " --warn-percent 0 ";
+  CliRun without = run_sheen(dir, "diff" + strict + a + " " + b);
+  EXPECT_EQ(without.exit_code, 2) << without.out << without.err;
+  CliRun with = run_sheen(dir, "diff" + strict + "--envelope " + (dir / "e.png").string() + " " + a + " " + b);
+  EXPECT_EQ(with.exit_code, 0) << with.out << with.err;
+  write_png(dir / "rgb.png", Image8(20, 20, 3, 8));
+  CliRun mismatch = run_sheen(dir, "diff --envelope " + (dir / "rgb.png").string() + " " + a + " " + b);
+  EXPECT_EQ(mismatch.exit_code, 3) << mismatch.out << mismatch.err;
+}
+
 }  // namespace
 }  // namespace sheen

@@ -1,10 +1,13 @@
 // render_cpu end to end on small scenes (harness/cpu/cpu_renderer.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "cpu/cpu_renderer.h"
+#include "cpu/tolerance_envelope.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -157,6 +160,53 @@ TEST(CpuRender, WireframeDrawsTheTorusEdgesOnly) {
   // Diamond-exit pixels of silhouette edges may lie just outside the fill.
   EXPECT_LT(red_outside_fill, red_filled / 10);
   EXPECT_FALSE(is_red(wire, 80, 60));           // the hole
+}
+
+// The tolerance envelope (harness/cpu/tolerance_envelope.h).
+TEST(CpuEnvelope, IsTheDilatedMaximumOverVariantsAndColourChannels) {
+  const ImageF exact(6, 5, 4, 0.5f);
+  ImageF v1 = exact, v2 = exact, v3 = exact;
+  v1.at(3, 2, 1) = 0.6f;  // 0.1 at (3,2)
+  v2.at(0, 0, 0) = 0.45f;  // 0.05 at (0,0)
+  v3.at(5, 4, 3) = 0.0f;  // alpha: not a colour channel
+  const ImageF e = envelope_of(exact, {v1, v2, v3});
+  ASSERT_EQ(e.channels, 1);
+  ASSERT_EQ(e.width, 6);
+  ASSERT_EQ(e.height, 5);
+  EXPECT_FLOAT_EQ(e.at(3, 2), 0.1f);
+  EXPECT_FLOAT_EQ(e.at(2, 1), 0.1f);  // 3x3 neighbourhood
+  EXPECT_FLOAT_EQ(e.at(4, 3), 0.1f);
+  EXPECT_FLOAT_EQ(e.at(1, 1), 0.05f);  // (0,0) is its neighbour, (3,2) is not
+  EXPECT_FLOAT_EQ(e.at(5, 0), 0.0f);
+  EXPECT_FLOAT_EQ(e.at(5, 4), 0.0f);
+  EXPECT_THROW(envelope_of(exact, {ImageF(6, 4, 4, 0.5f)}), std::invalid_argument);
+}
+
+TEST(CpuEnvelope, UntexturedSceneHasAZeroEnvelope) {
+  AssetLibrary assets;
+  Scene scene = small_scene("02_diffuse.frag");
+  scene.backdrop = false;
+  const ImageF e = render_tolerance_envelope(scene, assets);
+  ASSERT_EQ(e.width, 160);
+  ASSERT_EQ(e.height, 120);
+  for (float v : e.pixels) ASSERT_EQ(v, 0.0f);
+}
+
+TEST(CpuEnvelope, TexturedSceneVariesOnlyWhereTexturesAre) {
+  AssetLibrary assets;
+  const Scene scene = small_scene("01_decal.frag");
+  const ImageF e = render_tolerance_envelope(scene, assets, {.threads = 2});
+  int nonzero = 0;
+  float top = 0.0f;
+  for (float v : e.pixels) {
+    nonzero += v > 0.0f ? 1 : 0;
+    top = std::max(top, v);
+  }
+  EXPECT_GT(nonzero, 0);
+  EXPECT_LT(nonzero, 160 * 120);
+  EXPECT_LE(top, 1.0f);
+  // Deterministic: the same envelope again, whatever the thread count.
+  EXPECT_EQ(render_tolerance_envelope(scene, assets, {.threads = 1}).pixels, e.pixels);
 }
 
 }  // namespace

@@ -252,6 +252,70 @@ Agreement compare_quad(const MipChain& mips, const std::vector<std::uint8_t>& gp
   return a;
 }
 
+// 64 x 64 RGBA, a smooth ramp: texel (i, j) = (2 i + j, 3 j, 255 - 2 i, 255).
+Image8 smooth_image() {
+  Image8 image(64, 64, 4);
+  for (int j = 0; j < 64; ++j) {
+    for (int i = 0; i < 64; ++i) {
+      image.at(i, j, 0) = static_cast<std::uint8_t>(2 * i + j);
+      image.at(i, j, 1) = static_cast<std::uint8_t>(3 * j);
+      image.at(i, j, 2) = static_cast<std::uint8_t>(255 - 2 * i);
+      image.at(i, j, 3) = 255;
+    }
+  }
+  return image;
+}
+
+TEST(CpuSamplingModels, FilterUnorm8ReturnsBytesWithinOneStepOfExact) {
+  const MipChain mips = build_mip_chain(smooth_image());
+  int differing = 0;
+  for (int n = 0; n < 200; ++n) {
+    const glm::dvec2 st{0.1 + 0.0037 * n, 0.2 + 0.0029 * n};
+    const glm::dvec2 dx{0.013 * (n % 7) / 64.0, 0.0}, dy{0.0, 0.011 * (n % 5) / 64.0 * 9.0};
+    const glm::dvec4 exact = sample_2d(mips, Wrap::repeat, st, dx, dy);
+    const glm::dvec4 v1 = sample_2d(mips, Wrap::repeat, st, dx, dy, TextureModel::filter_unorm8);
+    for (int c = 0; c < 4; ++c) {
+      const double k = v1[c] * 255.0;
+      EXPECT_NEAR(k, std::round(k), 1e-9) << n << " ch " << c;  // a k/255 value
+      EXPECT_LT(std::abs(v1[c] - exact[c]), 1.0 / 255.0) << n << " ch " << c;
+      differing += v1[c] != exact[c] ? 1 : 0;
+    }
+  }
+  EXPECT_GT(differing, 100);  // the model does change results
+}
+
+TEST(CpuSamplingModels, LodBoundsBracketTheExactLod) {
+  // An anisotropic footprint in texels: (ux, vx) = (3, 1), (uy, vy) = (0.5, 2).
+  const glm::dvec2 size{64.0, 32.0};
+  const glm::dvec2 dx{3.0 / 64.0, 1.0 / 32.0}, dy{0.5 / 64.0, 2.0 / 32.0};
+  const double exact = lod_lambda(size, dx, dy);
+  const double lower = lod_lambda(size, dx, dy, TextureModel::lod_lower_bound);
+  const double upper = lod_lambda(size, dx, dy, TextureModel::lod_upper_bound);
+  EXPECT_DOUBLE_EQ(exact, 0.5 * std::log2(10.0));  // rho = sqrt(3^2 + 1^2)
+  EXPECT_DOUBLE_EQ(lower, std::log2(3.0));         // max{m_u, m_v} = max{3, 2}
+  EXPECT_DOUBLE_EQ(upper, std::log2(5.0));         // m_u + m_v = 3 + 2, not |ux| + |vx| = 4
+  EXPECT_LT(lower, exact);
+  EXPECT_LT(exact, upper);
+  EXPECT_EQ(lod_lambda(size, dx, dy, TextureModel::filter_unorm8), exact);
+  // A footprint along u alone: all three agree (m_v = 0).
+  const glm::dvec2 ax{2.0 / 64.0, 0.0}, ay{1.0 / 64.0, 0.0};
+  EXPECT_DOUBLE_EQ(lod_lambda(size, ax, ay), 1.0);
+  EXPECT_DOUBLE_EQ(lod_lambda(size, ax, ay, TextureModel::lod_lower_bound), 1.0);
+  EXPECT_DOUBLE_EQ(lod_lambda(size, ax, ay, TextureModel::lod_upper_bound), 1.0);
+}
+
+TEST(CpuSamplingModels, CubeLodBoundsApplyToFaceCoordinates) {
+  CubeMips cube;
+  for (MipChain& face : cube) face = levels_by_grey();
+  const glm::dvec3 d{0.1, 0.2, 1.0};  // face +z
+  const glm::dvec3 ddx{0.5, 0.5, 0.0}, ddy{0.0, 0.0, 0.0};
+  const std::array<glm::dvec3, 4> quad{d, d + ddx, d + ddy, d + ddx + ddy};
+  const double e = sample_cube(cube, d, quad).r, lo = sample_cube(cube, d, quad, TextureModel::lod_lower_bound).r,
+               hi = sample_cube(cube, d, quad, TextureModel::lod_upper_bound).r;
+  EXPECT_LT(lo, e);  // grey rises with the level: a lower LOD reads darker
+  EXPECT_LT(e, hi);
+}
+
 TEST(CpuSamplingVsLlvmpipe, TexturedQuadsAtSeveralMinificationsAgree) {
   EglContext context(GpuSelection{});
   context.make_current();

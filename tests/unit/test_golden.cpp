@@ -209,6 +209,52 @@ TEST(GoldenCli, UnwritableGoldenFolderExits7) {
   EXPECT_NE(r.output.find("cannot create directory"), std::string::npos) << r.output;
 }
 
+TEST(GoldenCli, EnvelopeIsWrittenVerifiedAndEveryPixelChecked) {
+  Workspace w;
+  w.add_scene("tiny.json", tiny_scene("01_decal.frag"));
+  ASSERT_EQ(w.sheen("golden", "").code, 0);
+  const fs::path file = w.golden() / "tiny.envelope.png";
+  ASSERT_TRUE(fs::exists(file));
+  Image8 envelope = read_image8(file);
+  EXPECT_EQ(envelope.channels, 1);
+  EXPECT_EQ(envelope.width, 64);
+  EXPECT_EQ(envelope.height, 48);
+  const nlohmann::json sidecar = nlohmann::json::parse(read_file(w.golden() / "tiny.json"));
+  EXPECT_EQ(sidecar["envelope_hash"].get<std::string>().size(), 16u);
+  EXPECT_EQ(sidecar["twin_version"], "2");
+  EXPECT_EQ(w.sheen("golden", "--verify").code, 0);
+
+  envelope.at(5, 6) = static_cast<std::uint8_t>(envelope.at(5, 6) ^ 4u);
+  write_png(file, envelope);
+  const RunResult bad = w.sheen("golden", "--verify");
+  EXPECT_EQ(bad.code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("tiny.envelope.png: 1 pixels differ"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("envelope_hash"), std::string::npos) << bad.output;
+  const RunResult changed = w.sheen("golden", "");  // not "unchanged": the envelope differs
+  EXPECT_EQ(changed.code, 1) << changed.output;
+  EXPECT_NE(changed.output.find("envelope: 1 pixels changed"), std::string::npos) << changed.output;
+  const RunResult updated = w.sheen("golden", "--update");
+  EXPECT_EQ(updated.code, 0) << updated.output;
+  EXPECT_EQ(w.sheen("golden", "--verify").code, 0);
+  fs::remove(file);
+  const RunResult missing = w.sheen("golden", "--verify");
+  EXPECT_EQ(missing.code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("no tolerance envelope"), std::string::npos) << missing.output;
+}
+
+TEST(GoldenStore, StoredEnvelopeRoundsUpToWholeSteps) {
+  ImageF e(4, 1, 1, 0.0f);
+  e.at(1, 0) = 3.0f / 255.0f;   // exactly 3 steps: stays 3
+  e.at(2, 0) = 3.2f / 255.0f;   // rounds up to 4
+  e.at(3, 0) = 2.0f;            // clamped to 255
+  const ImageF s = stored_envelope(e);
+  ASSERT_EQ(s.channels, 1);
+  EXPECT_EQ(s.at(0, 0), 0.0f);
+  EXPECT_EQ(s.at(1, 0), 3.0f / 255.0f);
+  EXPECT_EQ(s.at(2, 0), 4.0f / 255.0f);
+  EXPECT_EQ(s.at(3, 0), 1.0f);
+}
+
 TEST(GoldenBudget, ProjectGoldensStayUnderBudget) {
   const fs::path dir = fs::path(SHEEN_SOURCE_DIR) / "golden";
   std::uintmax_t bytes = 0;
