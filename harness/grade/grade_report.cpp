@@ -1,0 +1,52 @@
+#include "grade/grade_report.h"
+
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace sheen {
+
+double total_score(const GradeReport& report) {
+  double total = 0.0;
+  for (const auto& t : report.tasks) total += t.score;
+  return total;
+}
+
+nlohmann::json grade_json(const GradeReport& report) {
+  nlohmann::json tasks = nlohmann::json::array();
+  nlohmann::json driver;  // the first child that reported one
+  for (const auto& t : report.tasks) {
+    nlohmann::json j = task_json(t);
+    j.erase("driver");
+    tasks.push_back(j);
+    if (driver.is_null()) driver = t.driver;
+  }
+  return {{"submission", report.submission},
+          {"score", total_score(report)},
+          {"tasks", tasks},
+          {"driver", driver},
+          {"strict", report.strict},
+          {"limits", {{"timeout_s", report.timeout_s}, {"memory_bytes", report.memory_bytes}}}};
+}
+
+std::string grade_table_header() { return "task  status         score  scenes  leniency"; }
+
+std::string grade_table_row(const TaskGrade& t) {
+  return fmt::format("{:>4}  {:<13} {:>6.1f}  {:>2}/{:<3}  {}", t.task, task_status_name(t.status), t.score,
+                     scenes_passing(t), t.scenes.size(), t.leniency);
+}
+
+std::string grade_detail(const TaskGrade& t) { return t.status == TaskStatus::pass ? "" : t.reason; }
+
+void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc) {
+  write_file_atomic(file, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << json_text(doc, 2) << "\n";
+    if (!out.flush()) throw Error(ExitCode::output, file.string() + ": cannot write");
+  });
+}
+
+}  // namespace sheen

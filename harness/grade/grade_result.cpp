@@ -1,0 +1,114 @@
+#include "grade/grade_result.h"
+
+#include <array>
+#include <utility>
+
+#include "util/error.h"
+
+namespace sheen {
+namespace {
+
+constexpr std::array<std::pair<TaskStatus, const char*>, 8> kStatusNames{{
+    {TaskStatus::pass, "pass"},
+    {TaskStatus::partial, "partial"},
+    {TaskStatus::fail, "fail"},
+    {TaskStatus::compile_error, "compile-error"},
+    {TaskStatus::link_error, "link-error"},
+    {TaskStatus::missing_file, "missing-file"},
+    {TaskStatus::timeout, "timeout"},
+    {TaskStatus::crash, "crash"},
+}};
+
+nlohmann::json scene_json(const SceneGrade& s) {
+  nlohmann::json j = {{"scene", s.scene}, {"verdict", s.verdict}, {"max_error", s.max_error},
+                      {"failing", s.failing}, {"nonfinite", s.nonfinite}};
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  return j;
+}
+
+SceneGrade scene_from_json(const nlohmann::json& j) {
+  SceneGrade s;
+  s.scene = j.at("scene").get<std::string>();
+  s.verdict = j.at("verdict").get<std::string>();
+  s.max_error = j.at("max_error").get<double>();
+  s.failing = j.at("failing").get<long long>();
+  s.nonfinite = j.value("nonfinite", 0LL);
+  s.reason = j.value("reason", std::string());
+  return s;
+}
+
+}  // namespace
+
+const char* task_status_name(TaskStatus status) {
+  for (const auto& [value, name] : kStatusNames)
+    if (value == status) return name;
+  return "crash";
+}
+
+TaskStatus task_status_from_name(const std::string& name) {
+  for (const auto& [value, text] : kStatusNames)
+    if (name == text) return value;
+  throw Error(ExitCode::input, "grade-task result: status: unknown status '" + name + "'");
+}
+
+bool scene_passes(const SceneGrade& scene) { return scene.verdict == "PASS" || scene.verdict == "WARN"; }
+
+std::size_t scenes_passing(const TaskGrade& grade) {
+  std::size_t passing = 0;
+  for (const auto& s : grade.scenes) passing += scene_passes(s) ? 1 : 0;
+  return passing;
+}
+
+void score_from_scenes(TaskGrade& grade) {
+  const std::size_t passing = scenes_passing(grade);
+  const std::size_t total = grade.scenes.size();
+  grade.score = total == 0 ? 0.0 : 10.0 * static_cast<double>(passing) / static_cast<double>(total);
+  if (total > 0 && passing == total) grade.status = TaskStatus::pass;
+  else if (passing == 0) grade.status = TaskStatus::fail;
+  else grade.status = TaskStatus::partial;
+}
+
+TaskGrade failed_task(int task, TaskStatus status, std::string reason) {
+  TaskGrade grade;
+  grade.task = task;
+  grade.status = status;
+  grade.reason = std::move(reason);
+  return grade;
+}
+
+nlohmann::json task_json(const TaskGrade& g) {
+  nlohmann::json scenes = nlohmann::json::array();
+  for (const auto& s : g.scenes) scenes.push_back(scene_json(s));
+  nlohmann::json j = {{"task", g.task},           {"status", task_status_name(g.status)},
+                      {"score", g.score},         {"scenes", scenes},
+                      {"leniency", g.leniency},   {"reason", g.reason},
+                      {"log", g.log},             {"file", g.file},
+                      {"line", nullptr},          {"driver", g.driver}};
+  if (g.line) j["line"] = *g.line;
+  return j;
+}
+
+TaskGrade task_from_json(const nlohmann::json& j) {
+  try {
+    TaskGrade g;
+    g.task = j.at("task").get<int>();
+    g.status = task_status_from_name(j.at("status").get<std::string>());
+    g.score = j.at("score").get<double>();
+    for (const auto& s : j.at("scenes")) g.scenes.push_back(scene_from_json(s));
+    g.leniency = j.at("leniency").get<std::string>();
+    g.reason = j.at("reason").get<std::string>();
+    g.log = j.at("log").get<std::string>();
+    g.file = j.at("file").get<std::string>();
+    if (j.at("line").is_number_integer()) g.line = j.at("line").get<int>();
+    g.driver = j.at("driver");
+    return g;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ExitCode::input, std::string("grade-task result: ") + e.what());
+  }
+}
+
+std::string json_text(const nlohmann::json& doc, int indent) {
+  return doc.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace sheen

@@ -1,0 +1,61 @@
+#pragma once
+// What `sheen grade` finds for one task and one scene (docs/grading.md). The
+// child process (`sheen grade-task`) prints a TaskGrade as JSON; the parent
+// reads it back, or makes one itself for a timeout, crash or missing file.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace sheen {
+
+enum class TaskStatus { pass, partial, fail, compile_error, link_error, missing_file, timeout, crash };
+
+// "pass", "partial", "fail", "compile-error", "link-error", "missing-file",
+// "timeout", "crash".
+const char* task_status_name(TaskStatus status);
+// Error(input) for an unknown name.
+TaskStatus task_status_from_name(const std::string& name);
+
+struct SceneGrade {
+  std::string scene;            // scene name, e.g. "02_diffuse_light_behind"
+  std::string verdict = "FAIL";  // PASS, WARN or FAIL
+  double max_error = 0.0;
+  long long failing = 0;        // pixels failing after tier 2
+  long long nonfinite = 0;      // NaN/Inf pixels of the float render
+  std::string reason;           // why it failed without a comparison; "" otherwise
+};
+
+struct TaskGrade {
+  int task = 0;
+  TaskStatus status = TaskStatus::fail;
+  double score = 0.0;              // 0..10
+  std::vector<SceneGrade> scenes;
+  std::string leniency = "none";   // which rewrite compiled (docs/grading.md, "Leniency")
+  std::string reason;              // one line: why the status is what it is ("" for pass)
+  std::string log;                 // the driver's original compile/link log, if any
+  std::string file;                // the file the reason is about, if one
+  std::optional<int> line;         // the first line the log names, if any
+  nlohmann::json driver;           // GL_VENDOR etc. of the child, null if unknown
+};
+
+bool scene_passes(const SceneGrade& scene);  // PASS or WARN
+std::size_t scenes_passing(const TaskGrade& grade);
+
+// Sets score and status from the scenes: 10 x passing / scenes; pass if all,
+// fail if none, partial otherwise. Only for tasks whose shaders ran.
+void score_from_scenes(TaskGrade& grade);
+
+// A task that never rendered (missing file, compile error, timeout, crash).
+TaskGrade failed_task(int task, TaskStatus status, std::string reason);
+
+nlohmann::json task_json(const TaskGrade& grade);
+// Error(input) naming the key if the document is not a task result.
+TaskGrade task_from_json(const nlohmann::json& doc);
+
+// JSON text safe for any bytes: invalid UTF-8 (a student's file, a driver
+// log) is replaced by U+FFFD instead of throwing.
+std::string json_text(const nlohmann::json& doc, int indent = -1);
+
+}  // namespace sheen

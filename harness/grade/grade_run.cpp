@@ -1,0 +1,109 @@
+#include "grade/grade_run.h"
+
+#include <fmt/format.h>
+
+#include "golden/output_dir.h"
+#include "grade/grade_report.h"
+#include "grade/grade_task.h"
+#include "grade/submission_files.h"
+
+namespace sheen {
+namespace fs = std::filesystem;
+namespace {
+
+std::string last_line(const std::string& text) {
+  std::size_t end = text.find_last_not_of("\r\n");
+  if (end == std::string::npos) return "";
+  const std::size_t start = text.rfind('\n', end);
+  return text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+std::vector<std::string> child_argv(const GradeOptions& o, int task, const FileCheck& vert, const FileCheck& frag,
+                                    const std::vector<fs::path>& scenes) {
+  std::vector<std::string> argv{o.self.string(), "grade-task", "--task", std::to_string(task),
+                                "--vert", vert.path.string(), "--frag", frag.path.string(),
+                                "--golden", o.roots.golden.string(), "--scenes-root", o.roots.scenes.string(),
+                                "--gpu", o.gpu};
+  if (o.strict) argv.push_back("--strict");
+  for (const auto& s : scenes) argv.push_back(s.string());
+  return argv;
+}
+
+// What the child left: its JSON result, or why there is none.
+TaskGrade task_from_outcome(int task, const ChildOutcome& o, double timeout_s) {
+  if (o.timed_out)
+    return failed_task(task, TaskStatus::timeout, fmt::format("no result within {} s: killed", timeout_s));
+  if (o.signal != 0) {
+    TaskGrade g = failed_task(task, TaskStatus::crash, "killed by " + signal_name(o.signal));
+    g.log = o.err;
+    return g;
+  }
+  try {
+    TaskGrade g = task_from_json(nlohmann::json::parse(last_line(o.out)));
+    if (g.task == task) return g;
+  } catch (const std::exception&) {
+  }
+  TaskGrade g = failed_task(task, TaskStatus::crash,
+                            fmt::format("no result (exit code {}): {}", o.exit_code, last_line(o.err)));
+  g.log = o.err;
+  return g;
+}
+
+void fill_unrun_scenes(TaskGrade& grade, const std::vector<fs::path>& scenes) {
+  if (!grade.scenes.empty()) return;
+  for (const auto& file : scenes) {
+    SceneGrade s;
+    s.scene = file.stem().string();
+    s.reason = std::string("not judged: ") + task_status_name(grade.status);
+    grade.scenes.push_back(s);
+  }
+}
+
+TaskGrade grade_one(const GradeOptions& o, int task) {
+  const std::vector<fs::path> scenes = grading_scenes(o.roots, task);
+  const std::string frag_name = fragment_file_names()[static_cast<std::size_t>(task)];
+  const FileCheck vert = check_submission_file(o.dir, kVertexFileName);
+  const FileCheck frag = check_submission_file(o.dir, frag_name);
+  TaskGrade grade;
+  if (!vert.ok || !frag.ok) {
+    const FileCheck& bad = vert.ok ? frag : vert;
+    grade = failed_task(task, bad.status, bad.reason);
+    grade.file = vert.ok ? frag_name : kVertexFileName;
+  } else {
+    grade = task_from_outcome(task, run_child(child_argv(o, task, vert, frag, scenes), o.limits), o.limits.timeout_s);
+  }
+  fill_unrun_scenes(grade, scenes);
+  return grade;
+}
+
+fs::path output_folder(const GradeOptions& o) {
+  if (!o.out.empty()) return o.out;
+  return fs::path("out/grade") / fs::canonical(o.dir).filename();
+}
+
+}  // namespace
+
+int run_grade(const GradeOptions& o, std::ostream& out) {
+  require_submission_dir(o.dir);
+  GradeReport report;
+  report.submission = fs::canonical(o.dir).filename().string();
+  report.strict = o.strict;
+  report.timeout_s = o.limits.timeout_s;
+  report.memory_bytes = o.limits.memory_bytes;
+  out << "grading " << o.dir.string() << (o.strict ? " (strict)" : "") << "\n" << grade_table_header() << "\n";
+  for (int task = 0; task < kTaskCount; ++task) {
+    report.tasks.push_back(grade_one(o, task));
+    out << grade_table_row(report.tasks.back()) << "\n" << std::flush;
+  }
+  for (const auto& t : report.tasks)
+    if (t.status != TaskStatus::pass) out << fmt::format("  task {}: {}\n", t.task, grade_detail(t));
+  const nlohmann::json doc = grade_json(report);
+  const fs::path folder = output_folder(o);
+  make_output_dir(folder);
+  write_grade_json(folder / "grade.json", doc);
+  if (!o.json_file.empty()) write_grade_json(o.json_file, doc);
+  out << fmt::format("score {:.1f} / 100; results in {}\n", total_score(report), (folder / "grade.json").string());
+  return total_score(report) == 100.0 ? 0 : 1;
+}
+
+}  // namespace sheen

@@ -1,0 +1,174 @@
+#include "grade/grade_task.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "compare/compare.h"
+#include "gl/gl_renderer.h"
+#include "golden/check_report.h"
+#include "golden/golden_store.h"
+#include "grade/leniency.h"
+#include "scene/scene_file.h"
+
+namespace sheen {
+namespace fs = std::filesystem;
+namespace {
+
+struct TaskContext {
+  const TaskInput& input;
+  GlRenderer& renderer;
+  ShaderPair shaders;
+};
+
+long long count_nonfinite(const ImageF& image) {
+  long long count = 0;
+  const int channels = std::min(image.channels, 3);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < channels; ++c)
+        if (!std::isfinite(image.at(x, y, c))) {
+          ++count;
+          break;
+        }
+  return count;
+}
+
+// The first line number a driver log names: Mesa "0:12(3): error", NVIDIA
+// "0(12) : error".
+std::optional<int> first_log_line(const std::string& log) {
+  static const std::regex mesa("\\b\\d+:(\\d+)\\(\\d+\\)");
+  static const std::regex nvidia("\\b\\d+\\((\\d+)\\)\\s*:");
+  std::smatch m;
+  if (std::regex_search(log, m, mesa) || std::regex_search(log, m, nvidia)) return std::stoi(m[1].str());
+  return std::nullopt;
+}
+
+void record_shader_error(TaskGrade& grade, const ShaderError& e) {
+  const std::string what = e.what();
+  grade.status = what.find(": link error:") != std::string::npos ? TaskStatus::link_error : TaskStatus::compile_error;
+  grade.reason = what;
+  grade.log = e.log();
+  grade.file = e.file().filename().string();
+  grade.line = first_log_line(e.log());
+}
+
+// PNG scenes render to RGBA8 as `sheen check` does; the float render is
+// only for counting NaN/Inf, which an 8-bit target cannot show.
+SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene, const ImageF& render) {
+  SceneGrade s;
+  s.scene = scene.name;
+  const StoredGolden golden = read_golden(golden_paths(file, scene.format, ctx.input.roots));
+  if (!golden.image) {
+    s.reason = "no golden for " + file.string();
+    return s;
+  }
+  const ImageF* envelope = golden.envelope ? &*golden.envelope : nullptr;
+  const CompareResult r = compare_images(*golden.image, render, scene.tolerances, 3, 0, envelope);
+  s.verdict = verdict_name(r.verdict);
+  s.max_error = r.max_error;
+  s.failing = r.pixels_failing;
+  s.nonfinite = r.nonfinite_count;
+  if (scene.format != OutputFormat::exr) {
+    Scene float_scene = scene;
+    float_scene.format = OutputFormat::exr;
+    s.nonfinite = count_nonfinite(ctx.renderer.render(float_scene, ctx.shaders).image);
+  }
+  if (s.nonfinite > 0) {
+    s.verdict = verdict_name(Verdict::fail);
+    s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
+  }
+  return s;
+}
+
+SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file, const std::optional<ImageF>& first) {
+  SceneGrade s;
+  s.scene = file.stem().string();
+  try {
+    const Scene scene = load_scene(file);
+    return grade_scene(ctx, file, scene, first ? *first : ctx.renderer.render(scene, ctx.shaders).image);
+  } catch (const Error& e) {
+    if (e.code() == ExitCode::no_context) throw;
+    s.reason = e.what();
+  }
+  return s;
+}
+
+// Tries the leniency variants on the first scene; the first that compiles
+// is kept in ctx.shaders and its render returned. nullopt: none compiled
+// (grade holds the original's error).
+std::optional<ImageF> choose_variant(TaskContext& ctx, const ShaderPair& original, TaskGrade& grade) {
+  const Scene scene = load_scene(ctx.input.scenes.front());
+  std::optional<ShaderError> original_error;
+  for (const auto& variant : shader_variants(original, ctx.input.strict)) {
+    try {
+      ImageF image = ctx.renderer.render(scene, variant.shaders).image;
+      ctx.shaders = variant.shaders;
+      grade.leniency = variant.leniency;
+      if (original_error) grade.log = original_error->log();
+      return image;
+    } catch (const ShaderError& e) {
+      if (!original_error) original_error = e;
+    }
+  }
+  record_shader_error(grade, *original_error);
+  return std::nullopt;
+}
+
+void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grade) {
+  for (const auto& file : ctx.input.scenes) {
+    grade.scenes.push_back(grade_scene_file(ctx, file, first));
+    first.reset();
+  }
+  score_from_scenes(grade);
+  const auto nan_scenes = std::count_if(grade.scenes.begin(), grade.scenes.end(),
+                                        [](const SceneGrade& s) { return s.nonfinite > 0; });
+  if (nan_scenes > 0) {
+    grade.status = TaskStatus::fail;
+    grade.score = 0.0;
+    grade.reason = fmt::format("NaN output in {} of {} scenes", nan_scenes, grade.scenes.size());
+  } else if (grade.status != TaskStatus::pass) {
+    grade.reason = fmt::format("{} of {} scenes fail", grade.scenes.size() - scenes_passing(grade),
+                               grade.scenes.size());
+  }
+}
+
+}  // namespace
+
+std::vector<fs::path> grading_scenes(const GoldenRoots& roots, int task) {
+  const std::string prefix = fmt::format("{:02}_", task);
+  std::vector<fs::path> scenes;
+  for (const auto& file : collect_scene_files({(roots.scenes / "grading").string()}, roots.scenes))
+    if (file.filename().string().starts_with(prefix)) scenes.push_back(file);
+  return scenes;
+}
+
+TaskGrade grade_task(const TaskInput& input) {
+  TaskGrade grade;
+  grade.task = input.task;
+  if (input.scenes.empty()) {
+    grade.reason = "no grading scenes";
+    return grade;
+  }
+  ShaderPair original;
+  try {
+    original = {read_shader_file(input.vertex_file), read_shader_file(input.fragment_file)};
+  } catch (const Error& e) {
+    return failed_task(input.task, TaskStatus::missing_file, e.what());
+  }
+  // Messages name the submission's file, not where the grader found it.
+  original.vertex.path = input.vertex_file.filename();
+  original.fragment.path = input.fragment_file.filename();
+  AssetLibrary assets;
+  GlRenderer renderer(parse_gpu_selection(input.gpu), assets);
+  grade.driver = driver_json(renderer.driver());
+  TaskContext ctx{input, renderer, original};
+  std::optional<ImageF> first = choose_variant(ctx, original, grade);
+  if (first) judge_scenes(ctx, std::move(first), grade);
+  return grade;
+}
+
+}  // namespace sheen

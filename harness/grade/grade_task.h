@@ -1,0 +1,32 @@
+#pragma once
+// One task graded in this process: what `sheen grade-task` (the child of
+// `sheen grade`) does. Renders torus.vert + the task's fragment shader over
+// the task's grading scenes, each compared with its golden under the scene's
+// tolerances, plus a float render of each for NaN/Inf (docs/grading.md).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "golden/golden_paths.h"
+#include "grade/grade_result.h"
+
+namespace sheen {
+
+struct TaskInput {
+  int task = 0;
+  std::filesystem::path vertex_file;
+  std::filesystem::path fragment_file;
+  std::vector<std::filesystem::path> scenes;  // the task's grading scenes
+  GoldenRoots roots;
+  bool strict = false;             // no leniency
+  std::string gpu = "surfaceless";  // --gpu
+};
+
+// The grading scenes of task N: roots.scenes/grading/NN_*.json, sorted.
+std::vector<std::filesystem::path> grading_scenes(const GoldenRoots& roots, int task);
+
+// Never throws for what a shader does (compile/link errors, GL errors, NaN);
+// throws Error(no_context) if there is no GL context.
+TaskGrade grade_task(const TaskInput& input);
+
+}  // namespace sheen

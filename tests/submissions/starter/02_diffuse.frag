@@ -1,0 +1,5 @@
+// The course's starter 02_diffuse.frag: flat red.
+void main()
+{
+  gl_FragColor = vec4(1, 0, 0, 1);
+}

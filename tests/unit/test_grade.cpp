@@ -1,0 +1,324 @@
+// `sheen grade`: leniency rewrites, submission file checks, the child process
+// runner, and whole submissions under tests/submissions/ graded by the built
+// binary (each graded once; the results are shared by the tests).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <array>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "golden_test_util.h"
+#include "grade/child_process.h"
+#include "grade/grade_result.h"
+#include "grade/grade_run.h"
+#include "grade/leniency.h"
+#include "grade/submission_files.h"
+
+namespace sheen {
+namespace {
+using golden_test::read_file;
+using golden_test::write_file;
+namespace fs = std::filesystem;
+
+fs::path tmp_dir(const std::string& name) {
+  const fs::path dir = fs::path(SHEEN_TEST_TMP) / "grade" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path submissions() { return fs::path(SHEEN_SOURCE_DIR) / "tests/submissions"; }
+
+// ---- leniency ----
+
+TEST(GradeLeniency, VersionIsPrependedOnlyToUnversionedSources) {
+  EXPECT_EQ(with_version("void main() {}\n", "120"), "#version 120\nvoid main() {}\n");
+  const std::string versioned = "// a comment\n  #version 130\nvoid main() {}\n";
+  EXPECT_TRUE(has_version_directive(versioned));
+  EXPECT_EQ(with_version(versioned, "120"), versioned);
+  EXPECT_FALSE(has_version_directive("// #version 130 in a comment\nvoid main() {}\n"));
+}
+
+TEST(GradeLeniency, WrittenVaryingGetsAPrivateCopy) {
+  const std::string src =
+      "varying vec3 a, b;  // a is written\nvoid main()\n{\n  a = normalize(a);\n  a.x += b.y;\n"
+      "  gl_FragColor = vec4(a + b, 1.0);\n}\n";
+  const std::string out = copy_written_varyings(src);
+  EXPECT_NE(out.find("varying vec3 a, b; vec3 sheen_a;"), std::string::npos) << out;
+  EXPECT_NE(out.find("{ sheen_a = a;"), std::string::npos) << out;
+  EXPECT_NE(out.find("sheen_a = normalize(sheen_a);"), std::string::npos) << out;
+  EXPECT_NE(out.find("sheen_a.x += b.y;"), std::string::npos) << out;
+  EXPECT_NE(out.find("vec4(sheen_a + b, 1.0)"), std::string::npos) << out;
+  EXPECT_EQ(out.find("sheen_b"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), std::count(src.begin(), src.end(), '\n'));
+}
+
+TEST(GradeLeniency, ReadOnlyUseAndComparisonsAreLeftAlone) {
+  const std::string src = "varying vec3 a;\nvoid main() { if (a.x == 0.0 || a.y >= 1.0) discard; }\n";
+  EXPECT_EQ(copy_written_varyings(src), src);
+  const std::string in_comment = "varying vec3 a;\n// a = vec3(0);\nvoid main() { gl_FragColor = vec4(a, 1); }\n";
+  EXPECT_EQ(copy_written_varyings(in_comment), in_comment);
+}
+
+TEST(GradeLeniency, VariantsComeInTheDocumentedOrder) {
+  ShaderPair pair;
+  pair.vertex.text = "void main() {}\n";
+  pair.fragment.text = "varying vec3 a;\nvoid main() { a = vec3(1.0); }\n";
+  std::vector<std::string> names;
+  for (const auto& v : shader_variants(pair, false)) names.push_back(v.leniency);
+  EXPECT_EQ(names, (std::vector<std::string>{"none", "version 120", "version 150 compatibility", "varying copy",
+                                             "varying copy + version 120",
+                                             "varying copy + version 150 compatibility"}));
+  ASSERT_EQ(shader_variants(pair, true).size(), 1u);
+  pair.fragment.text = "void main() {}\n";  // nothing to copy: those variants are duplicates
+  EXPECT_EQ(shader_variants(pair, false).size(), 3u);
+}
+
+// ---- submission files ----
+
+TEST(GradeFiles, MissingSymlinkOutsideAndTooLargeAreRefused) {
+  const fs::path dir = tmp_dir("files");
+  const fs::path outside = tmp_dir("files_outside") / "secret.frag";
+  write_file(outside, "void main() {}\n");
+  write_file(dir / "ok.frag", "void main() {}\n");
+  fs::create_symlink(outside, dir / "link.frag");
+  fs::create_symlink("ok.frag", dir / "inside.frag");
+  write_file(dir / "big.frag", std::string(kMaxShaderBytes + 1, ' '));
+  EXPECT_TRUE(check_submission_file(dir, "ok.frag").ok);
+  EXPECT_TRUE(check_submission_file(dir, "inside.frag").ok);
+  const FileCheck missing = check_submission_file(dir, "none.frag");
+  EXPECT_EQ(missing.status, TaskStatus::missing_file);
+  EXPECT_EQ(missing.reason, "none.frag: missing");
+  const FileCheck link = check_submission_file(dir, "link.frag");
+  EXPECT_EQ(link.status, TaskStatus::missing_file);
+  EXPECT_NE(link.reason.find("outside the submission"), std::string::npos) << link.reason;
+  const FileCheck big = check_submission_file(dir, "big.frag");
+  EXPECT_EQ(big.status, TaskStatus::compile_error);
+  EXPECT_NE(big.reason.find("file too large"), std::string::npos) << big.reason;
+}
+
+TEST(GradeResult, TaskJsonRoundTripsAndSurvivesInvalidUtf8) {
+  TaskGrade g = failed_task(3, TaskStatus::compile_error, "x.frag: compile error");
+  g.log = "0:4(2): error: \xff\xfe bad bytes";
+  g.line = 4;
+  const std::string text = json_text(task_json(g));
+  const TaskGrade back = task_from_json(nlohmann::json::parse(text));
+  EXPECT_EQ(back.task, 3);
+  EXPECT_EQ(back.status, TaskStatus::compile_error);
+  EXPECT_EQ(back.line, 4);
+  EXPECT_NE(back.log.find("bad bytes"), std::string::npos);
+  EXPECT_THROW(task_from_json(nlohmann::json::parse(R"({"task": 1})")), Error);
+}
+
+// ---- the child process runner ----
+
+ChildOutcome sh(const std::string& script, double timeout_s = 10.0) {
+  ChildLimits limits;
+  limits.timeout_s = timeout_s;
+  return run_child({"/bin/sh", "-c", script}, limits);
+}
+
+TEST(GradeChild, CapturesOutputAndExitCode) {
+  const ChildOutcome o = sh("echo out; echo err >&2; exit 3");
+  EXPECT_EQ(o.out, "out\n");
+  EXPECT_EQ(o.err, "err\n");
+  EXPECT_EQ(o.exit_code, 3);
+  EXPECT_FALSE(o.timed_out);
+}
+
+TEST(GradeChild, NamesTheSignalThatKilledIt) {
+  const ChildOutcome o = sh("kill -SEGV $$");
+  EXPECT_EQ(o.signal, SIGSEGV);
+  EXPECT_EQ(signal_name(o.signal), "SIGSEGV");
+}
+
+TEST(GradeChild, TimeoutKillsTheWholeProcessGroup) {
+  // The grandchild holds the pipes open: only a group kill ends this early.
+  const ChildOutcome o = sh("sleep 30 & sleep 30", 0.3);
+  EXPECT_TRUE(o.timed_out);
+  EXPECT_LT(o.seconds, 10.0);
+}
+
+TEST(GradeChild, MemoryLimitApplies) {
+  ChildLimits limits;
+  limits.memory_bytes = 64ull << 20;
+  const ChildOutcome o = run_child({"/bin/sh", "-c", "ulimit -v"}, limits);
+  EXPECT_EQ(o.out, std::to_string(64 * 1024) + "\n");
+}
+
+// A fake `sheen grade-task` that misbehaves: the parent maps it to crash.
+nlohmann::json grade_with_fake_child(const std::string& name, const std::string& script) {
+  const fs::path dir = tmp_dir(name);
+  const fs::path fake = dir / "fake.sh";
+  write_file(fake, "#!/bin/sh\n" + script + "\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  GradeOptions o;
+  o.dir = fs::path(SHEEN_SOURCE_DIR) / "glsl";
+  o.out = (dir / "out").string();
+  o.self = fake;
+  std::ostringstream out;
+  EXPECT_EQ(run_grade(o, out), 1);
+  return nlohmann::json::parse(read_file(dir / "out/grade.json"));
+}
+
+TEST(GradeChild, GarbageOutputIsACrash) {
+  const nlohmann::json doc = grade_with_fake_child("garbage", "echo 'not json'");
+  EXPECT_EQ(doc["score"], 0.0);
+  EXPECT_EQ(doc["tasks"][4]["status"], "crash");
+  EXPECT_NE(doc["tasks"][4]["reason"].get<std::string>().find("no result"), std::string::npos);
+  EXPECT_EQ(doc["tasks"][4]["scenes"].size(), 4u);  // listed, not judged
+}
+
+TEST(GradeChild, ASignalIsACrashNamingIt) {
+  const nlohmann::json doc = grade_with_fake_child("abort", "kill -ABRT $$");
+  EXPECT_EQ(doc["tasks"][0]["status"], "crash");
+  EXPECT_EQ(doc["tasks"][0]["reason"], "killed by SIGABRT");
+}
+
+// ---- whole submissions through the sheen binary ----
+
+struct Graded {
+  int code = -1;
+  std::string output;
+  nlohmann::json doc;
+};
+
+// `sheen grade tests/submissions/NAME ARGS`, once per (name, args).
+const Graded& graded(const std::string& name, const std::string& args = "", fs::path dir = {}) {
+  static std::map<std::string, Graded> cache;
+  const std::string key = name + " " + args;
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  if (dir.empty()) dir = submissions() / name;
+  const fs::path work = tmp_dir("sub_" + name + (args.empty() ? "" : "_args"));
+  const std::string line = std::string(SHEEN_BINARY) + " grade " + dir.string() + " --out " + (work / "out").string() +
+                           " --json " + (work / "result.json").string() + " " + args + " >" +
+                           (work / "log.txt").string() + " 2>&1";
+  const int status = std::system(line.c_str());
+  Graded g;
+  g.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  g.output = read_file(work / "log.txt");
+  if (fs::exists(work / "result.json")) g.doc = nlohmann::json::parse(read_file(work / "result.json"));
+  return cache[key] = g;
+}
+
+using Statuses = std::array<const char*, kTaskCount>;
+constexpr const char* P = "pass";
+
+// Every task's status and the total must be exactly these.
+void expect_grades(const Graded& g, const Statuses& statuses, double total) {
+  ASSERT_TRUE(g.doc.is_object()) << g.output;
+  EXPECT_EQ(g.doc["score"].get<double>(), total) << g.output;
+  ASSERT_EQ(g.doc["tasks"].size(), static_cast<std::size_t>(kTaskCount)) << g.output;
+  for (int t = 0; t < kTaskCount; ++t) {
+    const auto& task = g.doc["tasks"][static_cast<std::size_t>(t)];
+    EXPECT_EQ(task["status"], statuses[static_cast<std::size_t>(t)]) << "task " << t << "\n" << g.output;
+  }
+  EXPECT_EQ(g.code, total == 100.0 ? 0 : 1) << g.output;
+}
+
+const nlohmann::json& task_of(const Graded& g, int task) { return g.doc["tasks"][static_cast<std::size_t>(task)]; }
+
+TEST(GradeSubmission, ReferenceScores100) {
+  const Graded& g = graded("reference");
+  expect_grades(g, {P, P, P, P, P, P, P, P, P, P}, 100.0);
+  for (const auto& t : g.doc["tasks"]) {
+    EXPECT_EQ(t["leniency"], "none");
+    EXPECT_GE(t["scenes"].size(), 4u);
+    for (const auto& s : t["scenes"]) EXPECT_NE(s["verdict"], "FAIL") << s;
+  }
+  EXPECT_FALSE(g.doc["driver"]["renderer"].get<std::string>().empty());
+  EXPECT_NE(g.output.find("score 100.0 / 100"), std::string::npos) << g.output;
+}
+
+TEST(GradeSubmission, StarterFailsEveryTask) {
+  const char* F = "fail";
+  expect_grades(graded("starter"), {F, F, F, F, F, F, F, F, F, F}, 0.0);
+}
+
+TEST(GradeSubmission, InfiniteLoopTimesOutAndOnlyThatTask) {
+  const Graded& g = graded("infinite_loop", "--timeout 4");
+  expect_grades(g, {P, P, P, P, "timeout", P, P, P, P, P}, 90.0);
+  EXPECT_EQ(task_of(g, 4)["score"], 0.0);
+}
+
+TEST(GradeSubmission, CompileErrorNamesFileLineAndLog) {
+  const Graded& g = graded("compile_error");
+  expect_grades(g, {P, P, "compile-error", P, P, P, P, P, P, P}, 90.0);
+  const auto& t = task_of(g, 2);
+  EXPECT_EQ(t["file"], "02_diffuse.frag");
+  EXPECT_TRUE(t["line"].is_number_integer()) << t;
+  EXPECT_FALSE(t["log"].get<std::string>().empty());
+  EXPECT_NE(t["reason"].get<std::string>().find("compile error"), std::string::npos) << t;
+}
+
+TEST(GradeSubmission, NanOutputFailsItsTask) {
+  const Graded& g = graded("nan_output");
+  expect_grades(g, {P, P, P, P, P, "fail", P, P, P, P}, 90.0);
+  EXPECT_NE(task_of(g, 5)["reason"].get<std::string>().find("NaN output"), std::string::npos);
+  EXPECT_GT(task_of(g, 5)["scenes"][0]["nonfinite"].get<int>(), 0);
+}
+
+TEST(GradeSubmission, SwappedRadiiFailEverything) {
+  const char* F = "fail";
+  expect_grades(graded("swapped_radii"), {F, F, F, F, F, F, F, F, F, F}, 0.0);
+}
+
+TEST(GradeSubmission, MissingAmbientFailsTask2) {
+  expect_grades(graded("no_ambient"), {P, P, "fail", P, P, P, P, P, P, P}, 90.0);
+}
+
+TEST(GradeSubmission, MissingFileScoresZeroForItsTaskOnly) {
+  const Graded& g = graded("missing_file");
+  expect_grades(g, {P, P, P, P, P, P, P, P, P, "missing-file"}, 90.0);
+  EXPECT_EQ(task_of(g, 9)["reason"], "09_combo.frag: missing");
+}
+
+TEST(GradeSubmission, TextureInUnversionedShaderNeedsLeniency) {
+  const Graded& g = graded("needs_version");
+  expect_grades(g, {P, P, P, P, P, P, P, P, P, P}, 100.0);
+  EXPECT_EQ(task_of(g, 1)["leniency"], "version 150 compatibility");
+  EXPECT_FALSE(task_of(g, 1)["log"].get<std::string>().empty());  // the original's log is kept
+  expect_grades(graded("needs_version", "--strict"), {P, "compile-error", P, P, P, P, P, P, P, P}, 90.0);
+}
+
+TEST(GradeSubmission, VaryingWriteNeedsLeniency) {
+  const Graded& g = graded("varying_write");
+  expect_grades(g, {P, P, P, P, P, P, P, P, P, P}, 100.0);
+  EXPECT_EQ(task_of(g, 2)["leniency"], "varying copy");
+  expect_grades(graded("varying_write", "--strict"), {P, P, "compile-error", P, P, P, P, P, P, P}, 90.0);
+}
+
+TEST(GradeSubmission, HostileAndBrokenFilesCostTheirTaskOnly) {
+  const fs::path dir = tmp_dir("hostile");
+  fs::copy(submissions() / "reference", dir, fs::copy_options::recursive);
+  fs::remove(dir / "00_red.frag");
+  fs::create_symlink("/etc/hostname", dir / "00_red.frag");
+  write_file(dir / "01_decal.frag", read_file(dir / "01_decal.frag") + std::string(kMaxShaderBytes, '/'));
+  std::string diffuse = read_file(dir / "02_diffuse.frag");
+  diffuse.replace(diffuse.find("float diffuse"), 13, "float diff\xff\xfeuse");  // Mesa: input ends there
+  write_file(dir / "02_diffuse.frag", diffuse);
+  write_file(dir / "03_bump_diffuse.frag", "// caf\xe9 \xff\n" + read_file(dir / "03_bump_diffuse.frag"));
+  write_file(dir / "04_specular.frag", "uniform vec4 LMs;\nvoid shade() { gl_FragColor = LMs; }\n");  // no main
+  const Graded& g = graded("hostile", "", dir);
+  expect_grades(g, {"missing-file", "compile-error", "compile-error", P, "link-error", P, P, P, P, P}, 60.0);
+  EXPECT_FALSE(task_of(g, 4)["log"].get<std::string>().empty());
+  EXPECT_NE(task_of(g, 0)["reason"].get<std::string>().find("outside"), std::string::npos);
+  EXPECT_NE(task_of(g, 1)["reason"].get<std::string>().find("file too large"), std::string::npos);
+  EXPECT_EQ(task_of(g, 2)["file"], "02_diffuse.frag");
+}
+
+TEST(GradeSubmission, MissingOrEmptyDirectoryIsExit3) {
+  const Graded& missing = graded("no_such_submission");
+  EXPECT_EQ(missing.code, 3) << missing.output;
+  EXPECT_NE(missing.output.find("no such directory"), std::string::npos) << missing.output;
+  EXPECT_EQ(std::count(missing.output.begin(), missing.output.end(), '\n'), 1) << missing.output;
+  const Graded& empty = graded("empty", "", tmp_dir("empty_submission"));
+  EXPECT_EQ(empty.code, 3) << empty.output;
+  EXPECT_NE(empty.output.find("empty directory"), std::string::npos) << empty.output;
+}
+
+}  // namespace
+}  // namespace sheen
