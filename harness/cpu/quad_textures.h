@@ -37,14 +37,18 @@ class QuadTextures {
   void bind(const BoundTextures* textures) { textures_ = textures; }
 
   // Starts one run of the twin for fragment k (0..3) in stage `stage`.
-  void begin(int stage, int fragment);
+  void begin(int stage, int fragment) {
+    stage_ = stage;
+    fragment_ = fragment;
+    count_ = 0;
+  }
   // Ends it; returns how many texture calls it made.
-  int end();
+  int end() const { return count_; }
   // Samples call `stage` for the fragments in `fragments` (bit k).
   void resolve(int stage, unsigned fragments);
 
-  glm::dvec4 texture2D(int unit, const glm::dvec2& st);
-  glm::dvec4 textureCube(int unit, const glm::dvec3& direction);
+  glm::dvec4 texture2D(int unit, const glm::dvec2& st) { return call(unit, false, glm::dvec3(st, 0.0)); }
+  glm::dvec4 textureCube(int unit, const glm::dvec3& direction) { return call(unit, true, direction); }
 
  private:
   struct Call {
@@ -53,7 +57,24 @@ class QuadTextures {
     std::array<glm::dvec3, 4> coord{};
     std::array<glm::dvec4, 4> result{};
   };
-  glm::dvec4 call(int unit, bool cube, const glm::dvec3& coord);
+  // Inline (with begin, end): every twin run passes through here once per
+  // texture call, several runs per fragment.
+  glm::dvec4 call(int unit, bool cube, const glm::dvec3& coord) {
+    const int k = count_++;
+    if (k >= kMaxCalls) fail_call("a twin makes more texture calls than QuadTextures::kMaxCalls");
+    if (k > stage_) return glm::dvec4(0.0);
+    Call& c = calls_[k];
+    if (k == stage_) {
+      if (fragment_ == 0) {
+        c.unit = unit;
+        c.cube = cube;
+      }
+      c.coord[fragment_] = coord;
+    }
+    if (c.unit != unit || c.cube != cube) fail_call("texture call k differs between fragments of a quad");
+    return k == stage_ ? glm::dvec4(0.0) : c.result[fragment_];
+  }
+  [[noreturn]] static void fail_call(const char* what);
 
   TextureModel model_;
   const BoundTextures* textures_ = nullptr;

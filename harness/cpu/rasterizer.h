@@ -93,20 +93,25 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
     step_x[i] = edge_at(t, i, qx0 + 1, qy0) - base[i];
     step_y[i] = edge_at(t, i, qx0, qy0 + 1) - base[i];
   }
+  // Edge values are stepped by exact int64 additions: the same numbers as
+  // evaluating each centre afresh, with fewer multiplications in this loop
+  // (inlined into render_tiles, third in the profile).
   Quad q;
+  std::array<std::int64_t, 3> row = base;  // at (q.x, q.y) = (qx0, q.y)
   for (q.y = qy0; q.y < y1; q.y += 2) {
+    std::array<std::int64_t, 3> e = row;  // at (q.x, q.y)
     for (q.x = qx0; q.x < x1; q.x += 2) {
       q.mask = 0;
       for (int k = 0; k < 4; ++k) {
         const int px = q.x + (k & 1), py = q.y + (k >> 1);
-        for (int i = 0; i < 3; ++i) {
-          q.edge[k][i] = base[i] + (px - qx0) * step_x[i] + (py - qy0) * step_y[i];
-        }
+        for (int i = 0; i < 3; ++i) q.edge[k][i] = e[i] + (k & 1) * step_x[i] + (k >> 1) * step_y[i];
         const bool inside = px >= rect.x0 && px < rect.x1 && py >= rect.y0 && py < rect.y1;
         if (inside && covers(t, q.edge[k])) q.mask |= 1u << k;
       }
       if (q.mask != 0) visit(q);
+      for (int i = 0; i < 3; ++i) e[i] += 2 * step_x[i];
     }
+    for (int i = 0; i < 3; ++i) row[i] += 2 * step_y[i];
   }
 }
 

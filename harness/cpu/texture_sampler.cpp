@@ -54,6 +54,35 @@ double rho_bound(const glm::dvec2& dx, const glm::dvec2& dy, TextureModel model)
   return model == TextureModel::lod_lower_bound ? std::max(mu, mv) : mu + mv;
 }
 
+// The four texels of a bilinear footprint (00, 10, 01, 11) and their weights.
+using Texels = std::array<const std::uint8_t*, 4>;
+using Weights = std::array<double, 4>;
+
+// Their weighted sum, channel by channel; table 15.1: missing G, B read 0,
+// A reads 1.
+template <int Channels>
+glm::dvec4 blend(const Texels& t, const Weights& w) {
+  glm::dvec4 result(0.0, 0.0, 0.0, 1.0);
+  for (int c = 0; c < Channels; ++c) {
+    result[c] = (w[0] * t[0][c] + w[1] * t[1][c] + w[2] * t[2][c] + w[3] * t[3][c]) * kByte;
+  }
+  return result;
+}
+
+// lambda = scale * log2(value): 8.7 as log2(rho^2) / 2 (one logarithm, no
+// square root); the bounds as log2(f).
+struct LodArgument {
+  double value = 0.0, scale = 1.0;
+};
+
+LodArgument lod_argument(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
+                         TextureModel model) {
+  const glm::dvec2 dx = dst_dx * size0, dy = dst_dy * size0;
+  if (model == TextureModel::lod_lower_bound || model == TextureModel::lod_upper_bound)
+    return {rho_bound(dx, dy, model), 1.0};
+  return {std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y), 0.5};
+}
+
 glm::dvec4 filter_levels(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda,
                          TextureModel model) {
   if (!(lambda > 0.0)) return sample_bilinear(mips.levels[0], wrap, st, model);  // also NaN
@@ -89,27 +118,30 @@ glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st,
   const bool repeat = wrap == Wrap::repeat;  // then wrap(x + 1) = (wrap(x) + 1) mod size
   const int i1 = repeat ? (i0 + 1 == level.width ? 0 : i0 + 1) : wrap_index(fu + 1.0, level.width, wrap);
   const int j1 = repeat ? (j0 + 1 == level.height ? 0 : j0 + 1) : wrap_index(fv + 1.0, level.height, wrap);
-  const std::uint8_t* t00 = &level.pixels[level.index(i0, j0)];
-  const std::uint8_t* t10 = &level.pixels[level.index(i1, j0)];
-  const std::uint8_t* t01 = &level.pixels[level.index(i0, j1)];
-  const std::uint8_t* t11 = &level.pixels[level.index(i1, j1)];
-  const double w00 = (1.0 - alpha) * (1.0 - beta), w10 = alpha * (1.0 - beta);
-  const double w01 = (1.0 - alpha) * beta, w11 = alpha * beta;
-  glm::dvec4 result(0.0, 0.0, 0.0, 1.0);  // table 15.1: missing G, B read 0, A reads 1
-  for (int c = 0; c < level.channels && c < 4; ++c) {
-    result[c] = (w00 * t00[c] + w10 * t10[c] + w01 * t01[c] + w11 * t11[c]) * kByte;
+  const Texels t = {&level.pixels[level.index(i0, j0)], &level.pixels[level.index(i1, j0)],
+                    &level.pixels[level.index(i0, j1)], &level.pixels[level.index(i1, j1)]};
+  const Weights w = {(1.0 - alpha) * (1.0 - beta), alpha * (1.0 - beta), (1.0 - alpha) * beta, alpha * beta};
+  switch (level.channels) {  // the profiler's hottest loop: a constant trip count unrolls it
+    case 0: return glm::dvec4(0.0, 0.0, 0.0, 1.0);
+    case 1: return blend<1>(t, w);
+    case 2: return blend<2>(t, w);
+    case 3: return blend<3>(t, w);
+    default: return blend<4>(t, w);
   }
-  return result;
 }
 
 double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
                   TextureModel model) {
-  const glm::dvec2 dx = dst_dx * size0, dy = dst_dy * size0;
-  if (model == TextureModel::lod_lower_bound || model == TextureModel::lod_upper_bound)
-    return std::log2(rho_bound(dx, dy, model));
-  // log2(rho) = log2(rho^2) / 2: one logarithm, no square root.
-  const double rho2 = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
-  return 0.5 * std::log2(rho2);
+  const LodArgument a = lod_argument(size0, dst_dx, dst_dy, model);
+  return a.scale * std::log2(a.value);
+}
+
+double filter_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
+                     TextureModel model) {
+  const LodArgument a = lod_argument(size0, dst_dx, dst_dy, model);
+  // log2 is exact at 1 and positive above it: lambda > 0 exactly when the
+  // argument is > 1 (NaN fails both tests, as NaN lambda magnifies too).
+  return a.value > 1.0 ? a.scale * std::log2(a.value) : 0.0;
 }
 
 glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& st, double lambda,
@@ -120,25 +152,8 @@ glm::dvec4 sample_mipmapped(const MipChain& mips, Wrap wrap, const glm::dvec2& s
 
 glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, const glm::dvec2& dst_dx,
                      const glm::dvec2& dst_dy, TextureModel model) {
-  const double lambda = lod_lambda(level_size(mips.levels[0]), dst_dx, dst_dy, model);
+  const double lambda = filter_lambda(level_size(mips.levels[0]), dst_dx, dst_dy, model);
   return sample_mipmapped(mips, wrap, st, lambda, model);
-}
-
-FaceAxes face_axes(int face, const glm::dvec3& r) {
-  switch (face) {  // table 8.19
-    case 0: return {-r.z, -r.y, r.x};
-    case 1: return {r.z, -r.y, -r.x};
-    case 2: return {r.x, r.z, r.y};
-    case 3: return {r.x, -r.z, -r.y};
-    case 4: return {r.x, -r.y, r.z};
-    default: return {-r.x, -r.y, -r.z};
-  }
-}
-
-glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr) {
-  const FaceAxes a = face_axes(face, r);
-  const FaceAxes d = face_axes(face, dr);  // linear: the derivative of (sc, tc, ma)
-  return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
 }
 
 glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,

@@ -38,6 +38,12 @@ glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st,
 double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
                   TextureModel model = TextureModel::exact);
 
+// lod_lambda where it is > 0, else 0 (the same filtering: magnification),
+// without the logarithm there. The logarithm was the costliest step of a
+// lookup, and the backdrop's 256-texel faces are magnified at 640 x 480.
+double filter_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
+                     TextureModel model = TextureModel::exact);
+
 // 8.14 and 8.14.3: lambda <= 0 (c = 0 for mag LINEAR with a mipmapped min
 // filter) magnifies: LINEAR on level 0. Otherwise LINEAR_MIPMAP_LINEAR:
 // with q the last level, lambda >= q reads level q alone; else levels
@@ -56,12 +62,27 @@ glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, cons
 struct FaceAxes {
   double sc = 0.0, tc = 0.0, ma = 0.0;
 };
-FaceAxes face_axes(int face, const glm::dvec3& r);
+// Inline: called four times per cube-map sample (the profiler showed the
+// call overhead).
+inline FaceAxes face_axes(int face, const glm::dvec3& r) {
+  switch (face) {  // table 8.19
+    case 0: return {-r.z, -r.y, r.x};
+    case 1: return {r.z, -r.y, -r.x};
+    case 2: return {r.x, r.z, r.y};
+    case 3: return {r.x, -r.z, -r.y};
+    case 4: return {r.x, -r.y, r.z};
+    default: return {-r.x, -r.y, -r.z};
+  }
+}
 
 // The derivative of the face coordinates s = (sc / ma + 1) / 2,
 // t = (tc / ma + 1) / 2 at direction r (on `face`) along a change dr of the
 // direction, by the quotient rule: ds = (dsc - sc dma / ma) / (2 ma).
-glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr);
+inline glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr) {
+  const FaceAxes a = face_axes(face, r);
+  const FaceAxes d = face_axes(face, dr);  // linear: the derivative of (sc, tc, ma)
+  return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
+}
 
 // 8.13: the face of `direction` (select_cube_face), then the 2D lookup of
 // that face with CLAMP_TO_EDGE (not seamless: TEXTURE_CUBE_MAP_SEAMLESS is
