@@ -127,12 +127,12 @@ int render_gpu(const RenderJobOptions& options, std::vector<Scene>& scenes, std:
                            {"driver", driver_json(d)},
                            {"scene", scene_json(scene, shaders.vertex.path.string(), shaders.fragment.path.string())},
                            {"timings_ms", {{"context", renderer.context_ms()}, {"compile", s.compile_ms},
-                                           {"upload", s.upload_ms}, {"draw", s.draw_ms}, {"readback", s.readback_ms}}},
+                                           {"build_textures", s.build_ms}, {"upload", s.upload_ms}, {"draw", s.draw_ms}, {"readback", s.readback_ms}}},
                            {"program_cached", s.program_cached},
                            {"textures_uploaded", s.textures_uploaded}};
     write_result(file, result.image, meta, out);
-    out << fmt::format("{} -> {}  (compile {:.1f} ms, upload {:.1f} ms, draw {:.1f} ms, readback {:.1f} ms)\n",
-                       scene.name, file.string(), s.compile_ms, s.upload_ms, s.draw_ms, s.readback_ms);
+    out << fmt::format("{} -> {}  (compile {:.1f} ms, textures {:.1f} + upload {:.1f} ms, draw {:.1f} ms, readback {:.1f} ms)\n",
+                       scene.name, file.string(), s.compile_ms, s.build_ms, s.upload_ms, s.draw_ms, s.readback_ms);
   }
   return 0;
 }

@@ -418,7 +418,9 @@ struct GlRenderer::Impl {
     GlRenderOutput out;
     const SceneFrame frame = make_scene_frame(scene);
     const GlProgram& program = program_for(shaders, out.stats);
+    auto textures_start = Clock::now();
     bind_textures(scene, program, out.stats);
+    out.stats.build_ms = ms_since(textures_start) - out.stats.upload_ms;
     prepare_framebuffer(scene);
 
     auto start = Clock::now();

@@ -65,7 +65,8 @@ class ShaderError : public Error {
 
 struct RenderStats {
   double compile_ms = 0;   // compile + link (0 when the program was cached)
-  double upload_ms = 0;    // building and uploading textures this frame
+  double build_ms = 0;     // building texture contents (procedural, files, normal maps, mips)
+  double upload_ms = 0;    // glTexImage2D of the textures this frame
   double draw_ms = 0;      // draw calls + glFinish
   double readback_ms = 0;  // glReadPixels
   int textures_uploaded = 0;

@@ -40,9 +40,9 @@ python3 - "$out/first/06_bump_lit.png.json" "$out/first/06_again.png.json" <<'PY
 import json, sys
 first = json.load(open(sys.argv[1]))["timings_ms"]
 warm = json.load(open(sys.argv[2]))["timings_ms"]
-print("first frame (06_bump_lit, fresh process): context %.1f ms, compile+link %.1f ms, upload %.1f ms, "
-      "draw %.1f ms (includes llvmpipe's JIT of the shaders), readback %.1f ms" %
-      (first["context"], first["compile"], first["upload"], first["draw"], first["readback"]))
-print("same scene again, warm: compile %.1f ms, upload %.1f ms, draw %.1f ms, readback %.1f ms" %
-      (warm["compile"], warm["upload"], warm["draw"], warm["readback"]))
+print("first frame (06_bump_lit, fresh process): context %.1f ms, compile+link %.1f ms, building textures %.1f ms, "
+      "upload %.1f ms, draw %.1f ms (includes llvmpipe's JIT of the shaders), readback %.1f ms" %
+      (first["context"], first["compile"], first["build_textures"], first["upload"], first["draw"], first["readback"]))
+print("same scene again, warm: compile %.1f ms, building textures %.1f ms, upload %.1f ms, draw %.1f ms, readback %.1f ms" %
+      (warm["compile"], warm["build_textures"], warm["upload"], warm["draw"], warm["readback"]))
 PY
