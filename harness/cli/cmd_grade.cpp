@@ -1,12 +1,17 @@
-// sheen grade DIR: grade a student's glsl/ folder, each task in a child
-// process; sheen grade-task (hidden): the child's work, one JSON result on
+// sheen grade DIR...: grade students' glsl/ folders, each task in a child
+// process (many: --jobs, --csv, --shard; --merge joins shards); sheen grade-task (hidden): the child's work, one JSON result on
 // stdout. docs/grading.md.
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "cli/commands.h"
+#include "grade/grade_batch.h"
 #include "grade/grade_run.h"
 #include "grade/grade_task.h"
+#include "util/error.h"
 
 namespace sheen::cli {
 namespace {
@@ -22,6 +27,7 @@ void add_grade_task_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", in->roots.scenes, "Scenes folder that golden/ mirrors");
   cmd->add_option("--gpu", in->gpu, "EGL platform");
   cmd->add_flag("--strict", in->strict, "No compiler leniency");
+  cmd->add_option("--save", in->save_dir, "Folder for the pictures of failing scenes and one passing one");
   cmd->add_option("scenes", in->scenes, "The task's grading scenes");
   cmd->callback([in, &exit_code] {
     std::cout << json_text(task_json(grade_task(*in))) << "\n" << std::flush;
@@ -29,15 +35,55 @@ void add_grade_task_command(CLI::App& app, int& exit_code) {
   });
 }
 
+// What the command line asked for, before it is routed to one submission,
+// many, or a merge.
+struct GradeCommand {
+  GradeOptions o;
+  std::vector<std::filesystem::path> dirs;
+  std::vector<std::filesystem::path> merge;
+  std::string csv;
+  std::string shard;
+  int jobs = 1;
+};
+
+int run_grade_command(const GradeCommand& c) {
+  if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
+  if (c.dirs.empty()) throw sheen::Error(ExitCode::usage, "grade: give a submission folder (or --merge DIR...)");
+  if (c.dirs.size() == 1 && c.csv.empty() && c.shard.empty()) {
+    GradeOptions o = c.o;
+    o.dir = c.dirs.front();
+    return run_grade(o, std::cout);
+  }
+  using Flag = std::pair<const char*, const std::string*>;
+  for (const auto& [flag, value] : {Flag{"--json", &c.o.json_file}, Flag{"--gradescope", &c.o.gradescope_file},
+                                    Flag{"--html", &c.o.html_file}})
+    if (!value->empty()) throw sheen::Error(ExitCode::usage, std::string(flag) + ": only with one submission (no --csv, --shard)");
+  BatchOptions b;
+  b.dirs = c.dirs;
+  b.base = c.o;
+  b.csv = c.csv;
+  b.jobs = c.jobs;
+  if (!c.shard.empty()) b.shard = parse_shard(c.shard);
+  b.progress = isatty(STDERR_FILENO) != 0;
+  return run_grade_batch(b, std::cout);
+}
+
 }  // namespace
 
 void add_grade_command(CLI::App& app, int& exit_code) {
-  auto o = std::make_shared<GradeOptions>();
+  auto c = std::make_shared<GradeCommand>();
+  GradeOptions* o = &c->o;
   CLI::App* cmd = app.add_subcommand(
-      "grade", "Grade a student's glsl/ folder over the grading scenes (exit 1 unless every task passes)");
-  cmd->add_option("dir", o->dir, "The submission: torus.vert and the ten fragment shaders")->required();
-  cmd->add_option("--out", o->out, "Folder for grade.json (default out/grade/<dir name>)");
-  cmd->add_option("--json", o->json_file, "Also write the JSON result to this file");
+      "grade", "Grade students' glsl/ folders over the grading scenes (one: exit 1 unless every task passes)");
+  cmd->add_option("dirs", c->dirs, "Submissions: torus.vert and the ten fragment shaders each");
+  cmd->add_option("--out", o->out, "Folder for grade.json (default out/grade/<dir name>; many: out/grade)");
+  cmd->add_option("--json", o->json_file, "Also write the JSON result to this file (--merge: the combined JSON)");
+  cmd->add_option("--gradescope", o->gradescope_file, "Also write Gradescope's results.json here");
+  cmd->add_option("--html", o->html_file, "The HTML report (default OUT/report.html)");
+  cmd->add_option("--csv", c->csv, "Many submissions: the CSV (default OUT/grades.csv)");
+  cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based)");
+  cmd->add_option("--merge", c->merge, "Join these shard result folders into one CSV and JSON")->expected(1, -1);
   cmd->add_option("--timeout", o->limits.timeout_s, "Wall-clock seconds per task before it is killed")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -46,7 +92,7 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder (grading scenes under grading/)")
       ->capture_default_str();
   cmd->add_option("--gpu", o->gpu, "EGL platform: surfaceless, device or device:N")->capture_default_str();
-  cmd->callback([o, &exit_code] { exit_code = run_grade(*o, std::cout); });
+  cmd->callback([c, &exit_code] { exit_code = run_grade_command(*c); });
   add_grade_task_command(app, exit_code);
 }
 

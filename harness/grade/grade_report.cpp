@@ -42,9 +42,13 @@ std::string grade_table_row(const TaskGrade& t) {
 std::string grade_detail(const TaskGrade& t) { return t.status == TaskStatus::pass ? "" : t.reason; }
 
 void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc) {
+  write_grade_text(file, json_text(doc, 2) + "\n");
+}
+
+void write_grade_text(const std::filesystem::path& file, const std::string& text) {
   write_file_atomic(file, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
-    out << json_text(doc, 2) << "\n";
+    out << text;
     if (!out.flush()) throw Error(ExitCode::output, file.string() + ": cannot write");
   });
 }

@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 
 #include "golden/output_dir.h"
-#include "grade/grade_report.h"
+#include "grade/grade_html.h"
 #include "grade/grade_task.h"
+#include "grade/gradescope.h"
 #include "grade/submission_files.h"
 
 namespace sheen {
@@ -23,7 +24,7 @@ std::vector<std::string> child_argv(const GradeOptions& o, int task, const FileC
   std::vector<std::string> argv{o.self.string(), "grade-task", "--task", std::to_string(task),
                                 "--vert", vert.path.string(), "--frag", frag.path.string(),
                                 "--golden", o.roots.golden.string(), "--scenes-root", o.roots.scenes.string(),
-                                "--gpu", o.gpu};
+                                "--gpu", o.gpu, "--save", grade_images_folder(o).string()};
   if (o.strict) argv.push_back("--strict");
   for (const auto& s : scenes) argv.push_back(s.string());
   return argv;
@@ -59,7 +60,9 @@ void fill_unrun_scenes(TaskGrade& grade, const std::vector<fs::path>& scenes) {
   }
 }
 
-TaskGrade grade_one(const GradeOptions& o, int task) {
+}  // namespace
+
+TaskGrade grade_submission_task(const GradeOptions& o, int task) {
   const std::vector<fs::path> scenes = grading_scenes(o.roots, task);
   const std::string frag_name = fragment_file_names()[static_cast<std::size_t>(task)];
   const FileCheck vert = check_submission_file(o.dir, kVertexFileName);
@@ -76,33 +79,52 @@ TaskGrade grade_one(const GradeOptions& o, int task) {
   return grade;
 }
 
-fs::path output_folder(const GradeOptions& o) {
+fs::path grade_output_folder(const GradeOptions& o) {
   if (!o.out.empty()) return o.out;
   return fs::path("out/grade") / fs::canonical(o.dir).filename();
 }
 
-}  // namespace
+fs::path grade_images_folder(const GradeOptions& o) { return grade_output_folder(o) / "images"; }
 
-int run_grade(const GradeOptions& o, std::ostream& out) {
-  require_submission_dir(o.dir);
+GradeReport new_grade_report(const GradeOptions& o) {
   GradeReport report;
   report.submission = fs::canonical(o.dir).filename().string();
   report.strict = o.strict;
   report.timeout_s = o.limits.timeout_s;
   report.memory_bytes = o.limits.memory_bytes;
+  return report;
+}
+
+void clear_grade_images(const GradeOptions& o) {
+  std::error_code ec;
+  fs::remove_all(grade_images_folder(o), ec);
+}
+
+void write_grade_outputs(const GradeOptions& o, const GradeReport& report) {
+  const nlohmann::json doc = grade_json(report);
+  const fs::path folder = grade_output_folder(o);
+  make_output_dir(folder);
+  write_grade_json(folder / "grade.json", doc);
+  if (!o.json_file.empty()) write_grade_json(o.json_file, doc);
+  if (!o.gradescope_file.empty()) write_grade_json(o.gradescope_file, gradescope_json(report));
+  const fs::path html = o.html_file.empty() ? folder / "report.html" : fs::path(o.html_file);
+  write_grade_html(html, report, {grade_images_folder(o), o.roots});
+}
+
+int run_grade(const GradeOptions& o, std::ostream& out) {
+  require_submission_dir(o.dir);
+  GradeReport report = new_grade_report(o);
+  clear_grade_images(o);
   out << "grading " << o.dir.string() << (o.strict ? " (strict)" : "") << "\n" << grade_table_header() << "\n";
   for (int task = 0; task < kTaskCount; ++task) {
-    report.tasks.push_back(grade_one(o, task));
+    report.tasks.push_back(grade_submission_task(o, task));
     out << grade_table_row(report.tasks.back()) << "\n" << std::flush;
   }
   for (const auto& t : report.tasks)
     if (t.status != TaskStatus::pass) out << fmt::format("  task {}: {}\n", t.task, grade_detail(t));
-  const nlohmann::json doc = grade_json(report);
-  const fs::path folder = output_folder(o);
-  make_output_dir(folder);
-  write_grade_json(folder / "grade.json", doc);
-  if (!o.json_file.empty()) write_grade_json(o.json_file, doc);
-  out << fmt::format("score {:.1f} / 100; results in {}\n", total_score(report), (folder / "grade.json").string());
+  write_grade_outputs(o, report);
+  out << fmt::format("score {:.1f} / 100; results in {}\n", total_score(report),
+                     (grade_output_folder(o) / "grade.json").string());
   return total_score(report) == 100.0 ? 0 : 1;
 }
 

@@ -7,22 +7,40 @@
 
 #include "golden/golden_paths.h"
 #include "grade/child_process.h"
+#include "grade/grade_report.h"
 
 namespace sheen {
 
 struct GradeOptions {
-  std::filesystem::path dir;  // the student's glsl/ folder
-  std::string out;            // default out/grade/<dir name>
-  std::string json_file;      // --json: the result also here ("" none)
-  bool strict = false;        // no leniency
+  std::filesystem::path dir;   // the student's glsl/ folder
+  std::string out;             // default out/grade/<dir name>
+  std::string json_file;       // --json: the result also here ("" none)
+  std::string gradescope_file;  // --gradescope: Gradescope's results.json ("" none)
+  std::string html_file;       // --html: default OUT/report.html
+  bool strict = false;         // no leniency
   ChildLimits limits;
   GoldenRoots roots;
   std::string gpu = "surfaceless";
   std::filesystem::path self = "/proc/self/exe";  // the sheen binary the children run
 };
 
-// Prints the table and writes OUT/grade.json (and --json). Returns 0 if every
-// task passes, 1 otherwise. Error(input) for a missing or empty DIR.
+// OUT: --out, or out/grade/<dir name>.
+std::filesystem::path grade_output_folder(const GradeOptions& options);
+// OUT/images: the children's pictures for the HTML report.
+std::filesystem::path grade_images_folder(const GradeOptions& options);
+
+// An empty report (no tasks yet) for options.dir.
+GradeReport new_grade_report(const GradeOptions& options);
+// Removes the previous run's pictures, so a report never shows stale ones.
+void clear_grade_images(const GradeOptions& options);
+// Task N: its files checked, then graded in a child process (which saves its
+// pictures under grade_images_folder). Safe to call from several threads.
+TaskGrade grade_submission_task(const GradeOptions& options, int task);
+// OUT/grade.json, the HTML report, and --json / --gradescope when given.
+void write_grade_outputs(const GradeOptions& options, const GradeReport& report);
+
+// Prints the table and writes the outputs above. Returns 0 if every task
+// passes, 1 otherwise. Error(input) for a missing or empty DIR.
 int run_grade(const GradeOptions& options, std::ostream& out);
 
 }  // namespace sheen

@@ -10,7 +10,9 @@
 #include "compare/compare.h"
 #include "gl/gl_renderer.h"
 #include "golden/check_report.h"
+#include "golden/output_dir.h"
 #include "golden/golden_store.h"
+#include "image/image_io.h"
 #include "grade/leniency.h"
 #include "scene/scene_file.h"
 
@@ -22,6 +24,7 @@ struct TaskContext {
   const TaskInput& input;
   GlRenderer& renderer;
   ShaderPair shaders;
+  bool saved_a_pass = false;  // one passing scene's pictures are kept per task
 };
 
 long long count_nonfinite(const ImageF& image) {
@@ -56,6 +59,20 @@ void record_shader_error(TaskGrade& grade, const ShaderError& e) {
   grade.line = first_log_line(e.log());
 }
 
+// Only failing scenes and one passing scene keep pictures: reports stay small.
+void save_pictures(TaskContext& ctx, const SceneGrade& s, const ImageF& golden, const ImageF& render,
+                   const Scene& scene, const ImageF* envelope) {
+  if (ctx.input.save_dir.empty()) return;
+  if (scene_passes(s)) {
+    if (ctx.saved_a_pass) return;
+    ctx.saved_a_pass = true;
+  }
+  make_output_dir(ctx.input.save_dir);
+  write_image(saved_picture(ctx.input.save_dir, s.scene, "render"), keep_channels(render, 3));
+  write_image(saved_picture(ctx.input.save_dir, s.scene, "mask"),
+              error_mask_image(golden, render, scene.tolerances, 3, 0, envelope));
+}
+
 // PNG scenes render to RGBA8 as `sheen check` does; the float render is
 // only for counting NaN/Inf, which an 8-bit target cannot show.
 SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene, const ImageF& render) {
@@ -81,6 +98,7 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.verdict = verdict_name(Verdict::fail);
     s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
   }
+  save_pictures(ctx, s, *golden.image, render, scene, envelope);
   return s;
 }
 
@@ -137,6 +155,10 @@ void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grad
 }
 
 }  // namespace
+
+fs::path saved_picture(const fs::path& save_dir, const std::string& scene, const std::string& kind) {
+  return save_dir / (scene + "." + kind + ".png");
+}
 
 std::vector<fs::path> grading_scenes(const GoldenRoots& roots, int task) {
   const std::string prefix = fmt::format("{:02}_", task);

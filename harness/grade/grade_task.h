@@ -20,7 +20,15 @@ struct TaskInput {
   GoldenRoots roots;
   bool strict = false;             // no leniency
   std::string gpu = "surfaceless";  // --gpu
+  // --save: the student's render and error mask of every failing scene and
+  // of the first passing one, as SCENE.render.png and SCENE.mask.png (for
+  // the HTML report); "" saves nothing.
+  std::filesystem::path save_dir;
 };
+
+// Where grade_task saves a scene's pictures (kind "render" or "mask").
+std::filesystem::path saved_picture(const std::filesystem::path& save_dir, const std::string& scene,
+                                    const std::string& kind);
 
 // The grading scenes of task N: roots.scenes/grading/NN_*.json, sorted.
 std::vector<std::filesystem::path> grading_scenes(const GoldenRoots& roots, int task);

@@ -1,0 +1,206 @@
+#include "grade/grade_batch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "golden/output_dir.h"
+#include "grade/submission_files.h"
+#include "util/error.h"
+
+namespace sheen {
+namespace fs = std::filesystem;
+namespace {
+
+struct Submission {
+  std::size_t position = 0;  // 1-based, in the full list
+  GradeOptions options;      // dir and out set
+  GradeReport report;
+  std::atomic<int> tasks_done{0};
+};
+
+// "graded K/N submissions" on one line, rewritten in place.
+class Progress {
+ public:
+  Progress(bool on, std::size_t total) : on_(on), total_(total) { show(); }
+  void submission_done() {
+    if (!on_) return;
+    std::lock_guard lock(mutex_);
+    ++done_;
+    show();
+    if (done_ == total_) std::cerr << "\n";
+  }
+
+ private:
+  void show() {
+    if (on_) std::cerr << fmt::format("\rgraded {}/{} submissions", done_, total_) << std::flush;
+  }
+  bool on_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  std::mutex mutex_;
+};
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+nlohmann::json grades_doc(const Shard& shard, std::size_t total, nlohmann::json entries) {
+  return {{"shard", {{"index", shard.index}, {"count", shard.count}}}, {"total", total}, {"submissions", entries}};
+}
+
+void write_grades(const fs::path& out_dir, const std::string& csv, const std::string& json_file,
+                  const nlohmann::json& doc) {
+  make_output_dir(out_dir);
+  write_grade_json(json_file.empty() ? out_dir / "grades.json" : fs::path(json_file), doc);
+  write_grade_text(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(doc));
+}
+
+// Every task of every submission, submission-major, on `jobs` threads; each
+// result lands in its own slot, so the outcome does not depend on jobs.
+void grade_all(std::vector<Submission>& subs, int jobs, Progress& progress) {
+  const std::size_t count = subs.size() * kTaskCount;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      Submission& sub = subs[i / kTaskCount];
+      const int task = static_cast<int>(i % kTaskCount);
+      try {
+        sub.report.tasks[static_cast<std::size_t>(task)] = grade_submission_task(sub.options, task);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+      if (++sub.tasks_done == kTaskCount) progress.submission_done();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(jobs, 1); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+fs::path batch_root(const GradeOptions& base) { return base.out.empty() ? fs::path("out/grade") : fs::path(base.out); }
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  static const std::regex form("([0-9]{1,6})/([0-9]{1,6})");
+  std::smatch m;
+  if (std::regex_match(text, m, form)) {
+    const Shard s{std::stoi(m[1].str()), std::stoi(m[2].str())};
+    if (s.index >= 1 && s.index <= s.count) return s;
+  }
+  throw Error(ExitCode::usage, "--shard: '" + text + "': expected i/n with 1 <= i <= n");
+}
+
+std::vector<std::string> submission_names(const std::vector<fs::path>& dirs) {
+  std::vector<std::string> names;
+  std::set<std::string> used;
+  for (const auto& dir : dirs) {
+    const std::string base = fs::weakly_canonical(dir).filename().string();
+    std::string name = base;
+    for (int k = 2; used.count(name) > 0; ++k) name = fmt::format("{}-{}", base, k);
+    used.insert(name);
+    names.push_back(name);
+  }
+  return names;
+}
+
+int run_grade_batch(const BatchOptions& o, std::ostream& out) {
+  for (const auto& dir : o.dirs) require_submission_dir(dir);
+  const std::vector<std::string> names = submission_names(o.dirs);
+  const fs::path root = batch_root(o.base);
+  std::vector<std::size_t> positions;  // round-robin: 0-based p with p mod n = i - 1
+  for (std::size_t p = static_cast<std::size_t>(o.shard.index - 1); p < o.dirs.size();
+       p += static_cast<std::size_t>(o.shard.count))
+    positions.push_back(p);
+  std::vector<Submission> subs(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    const std::size_t p = positions[k];
+    Submission& s = subs[k];
+    s.position = p + 1;
+    s.options = o.base;
+    s.options.dir = o.dirs[p];
+    s.options.out = (root / names[p]).string();
+    s.report = new_grade_report(s.options);
+    s.report.tasks.resize(kTaskCount);
+    clear_grade_images(s.options);
+  }
+  Progress progress(o.progress, subs.size());
+  grade_all(subs, o.jobs, progress);
+  nlohmann::json entries = nlohmann::json::array();
+  for (const auto& s : subs) {
+    write_grade_outputs(s.options, s.report);
+    entries.push_back({{"position", s.position}, {"dir", s.options.dir.string()},
+                       {"name", names[s.position - 1]}, {"grade", grade_json(s.report)}});
+    out << fmt::format("{:>6.1f}  {}\n", total_score(s.report), s.options.dir.string());
+  }
+  write_grades(root, o.csv, "", grades_doc(o.shard, o.dirs.size(), entries));
+  out << fmt::format("graded {} of {} submissions (shard {}/{}); results in {}\n", subs.size(), o.dirs.size(),
+                     o.shard.index, o.shard.count, (root / "grades.json").string());
+  return 0;
+}
+
+int run_grade_merge(const std::vector<fs::path>& shard_dirs, const std::string& out_dir, const std::string& csv,
+                    const std::string& json_file, std::ostream& out) {
+  std::vector<nlohmann::json> entries;
+  std::optional<std::size_t> total;
+  for (const auto& dir : shard_dirs) {
+    const fs::path file = dir / "grades.json";
+    std::ifstream in(file);
+    nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+    if (!in || doc.is_discarded() || !doc.contains("total") || !doc.contains("submissions"))
+      throw Error(ExitCode::input, file.string() + ": not a sheen grades.json");
+    if (total && *total != doc["total"].get<std::size_t>())
+      throw Error(ExitCode::input, file.string() + ": total: shards of different runs");
+    total = doc["total"].get<std::size_t>();
+    for (auto& e : doc["submissions"]) entries.push_back(std::move(e));
+  }
+  auto position = [](const nlohmann::json& e) { return e.at("position").get<std::size_t>(); };
+  std::sort(entries.begin(), entries.end(), [&](const auto& a, const auto& b) { return position(a) < position(b); });
+  for (std::size_t i = 0; i < *total; ++i) {  // entry i must be position i + 1
+    if (i >= entries.size() || position(entries[i]) != i + 1)
+      throw Error(ExitCode::input, fmt::format("--merge: submission {} of {} missing", i + 1, *total));
+    if (i + 1 < entries.size() && position(entries[i + 1]) == i + 1)
+      throw Error(ExitCode::input, fmt::format("--merge: submission {} of {} repeated", i + 1, *total));
+  }
+  if (entries.size() != *total)
+    throw Error(ExitCode::input, fmt::format("--merge: {} results for {} submissions", entries.size(), *total));
+  const fs::path root = out_dir.empty() ? fs::path("out/grade") : fs::path(out_dir);
+  write_grades(root, csv, json_file, grades_doc({1, 1}, *total, entries));
+  out << fmt::format("merged {} submissions from {} shards into {}\n", entries.size(), shard_dirs.size(),
+                     (csv.empty() ? root / "grades.csv" : fs::path(csv)).string());
+  return 0;
+}
+
+std::string grades_csv(const nlohmann::json& grades) {
+  std::string text = "dir,score";
+  for (int t = 0; t < kTaskCount; ++t) text += fmt::format(",task{}", t);
+  for (int t = 0; t < kTaskCount; ++t) text += fmt::format(",status{}", t);
+  text += "\n";
+  for (const auto& e : grades.at("submissions")) {
+    const nlohmann::json& g = e.at("grade");
+    text += csv_field(e.at("dir").get<std::string>()) + fmt::format(",{:.2f}", g.at("score").get<double>());
+    for (const auto& t : g.at("tasks")) text += fmt::format(",{:.2f}", t.at("score").get<double>());
+    for (const auto& t : g.at("tasks")) text += "," + t.at("status").get<std::string>();
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace sheen

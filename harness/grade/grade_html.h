@@ -1,0 +1,31 @@
+#pragma once
+// The self-contained HTML report of one graded submission (docs/grading.md,
+// "HTML report"): per task the golden, the student's picture and the error
+// mask of every scene the child kept pictures of, the metrics, leniency and
+// logs; failing tasks first; pictures as PNG data URIs, no external
+// resources. A small inline script records in <body data-images="D/T"
+// data-errors="N"> how many pictures decoded and how many script errors
+// happened (for the headless-browser test).
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "golden/golden_paths.h"
+#include "grade/grade_report.h"
+
+namespace sheen {
+
+struct HtmlSources {
+  std::filesystem::path images;  // the children's SCENE.render.png / SCENE.mask.png
+  GoldenRoots roots;             // the goldens (expected pictures)
+};
+
+// &, <, >, " and ' as character references (HTML 5, section 13.1.2.6).
+std::string html_escape(std::string_view text);
+
+std::string grade_html(const GradeReport& report, const HtmlSources& sources);
+
+// Atomic write; Error(output) naming the file on failure.
+void write_grade_html(const std::filesystem::path& file, const GradeReport& report, const HtmlSources& sources);
+
+}  // namespace sheen

@@ -1,0 +1,34 @@
+#include "grade/gradescope.h"
+
+#include <fmt/format.h>
+
+#include "grade/submission_files.h"
+
+namespace sheen {
+
+std::string gradescope_output(const TaskGrade& t) {
+  std::string text = fmt::format("status: {}\nleniency: {}\n", task_status_name(t.status), t.leniency);
+  if (!t.reason.empty()) text += "reason: " + t.reason + "\n";
+  for (const auto& s : t.scenes) {
+    if (scene_passes(s)) continue;
+    text += fmt::format("failing scene {}: max_error {:.4f}, {} pixels failing, {} non-finite", s.scene,
+                        s.max_error, s.failing, s.nonfinite);
+    text += s.reason.empty() ? "\n" : "; " + s.reason + "\n";
+  }
+  if (!t.log.empty()) text += "compile log:\n" + t.log + (t.log.ends_with('\n') ? "" : "\n");
+  return text;
+}
+
+nlohmann::json gradescope_json(const GradeReport& report) {
+  nlohmann::json tests = nlohmann::json::array();
+  for (const auto& t : report.tasks) {
+    const std::string& file = fragment_file_names()[static_cast<std::size_t>(t.task)];
+    tests.push_back({{"name", fmt::format("Task {}: {}", t.task, file)},
+                     {"score", t.score},
+                     {"max_score", 10.0},
+                     {"output", gradescope_output(t)}});
+  }
+  return {{"score", total_score(report)}, {"tests", tests}};
+}
+
+}  // namespace sheen
