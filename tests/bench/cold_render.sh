@@ -10,8 +10,7 @@ runs=${2:-5}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 size=(--set image.width=640 --set image.height=480)
-now() { date +%s.%N; }
-median() { sort -g | awk '{a[NR]=$1} END {m=int((NR+1)/2); if (NR%2) print a[m]; else print (a[m]+a[m+1])/2}'; }
+source tests/bench/bench_lib.sh
 echo "| task | gpu (llvmpipe) median s | cpu reference median s | cpu / gpu |"
 echo "|---|---|---|---|"
 for scene in scenes/tasks/*.json; do

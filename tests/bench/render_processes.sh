@@ -13,8 +13,7 @@ trap 'rm -rf "$out"' EXIT
 size=(--set image.width=640 --set image.height=480)
 scenes=(scenes/tasks/*.json)
 
-now() { date +%s.%N; }
-median() { sort -g | awk '{a[NR]=$1} END {m=int((NR+1)/2); if (NR%2) print a[m]; else print (a[m]+a[m+1])/2}'; }
+source tests/bench/bench_lib.sh
 
 one=() per=()
 for ((i = 0; i < runs; i++)); do
