@@ -109,6 +109,7 @@ std::string task_section(const TaskGrade& t, const HtmlSources& src) {
       t.task, t.status == TaskStatus::pass ? "pass" : "fail", t.task, file, task_status_name(t.status), t.score,
       html_escape(t.leniency));
   if (!t.reason.empty()) html += "<p>" + html_escape(t.reason) + "</p>\n";
+  if (t.blame) html += "<p>" + html_escape(blame_text(t)) + "</p>\n";
   if (!t.log.empty()) html += "<p>compiler log:</p><pre>" + html_escape(t.log) + "</pre>\n";
   html += scene_table(t);
   bool any = false;

@@ -39,7 +39,18 @@ std::string grade_table_row(const TaskGrade& t) {
                      scenes_passing(t), t.scenes.size(), t.leniency);
 }
 
-std::string grade_detail(const TaskGrade& t) { return t.status == TaskStatus::pass ? "" : t.reason; }
+std::string blame_text(const TaskGrade& t) {
+  if (!t.blame) return "";
+  const TaskBlame& b = *t.blame;
+  return fmt::format("blame {} (with the reference torus.vert {}/{} scenes pass, with the reference fragment shader {}/{})",
+                     b.file, b.with_reference_vert.passing, b.with_reference_vert.scenes,
+                     b.with_reference_frag.passing, b.with_reference_frag.scenes);
+}
+
+std::string grade_detail(const TaskGrade& t) {
+  if (t.status == TaskStatus::pass) return "";
+  return t.blame ? t.reason + "; " + blame_text(t) : t.reason;
+}
 
 void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc) {
   write_grade_text(file, json_text(doc, 2) + "\n");

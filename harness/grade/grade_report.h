@@ -30,6 +30,8 @@ std::string grade_table_header();
 std::string grade_table_row(const TaskGrade& task);
 // The reason of a task that did not pass, "" for a pass.
 std::string grade_detail(const TaskGrade& task);
+// "blame torus.vert (with the reference torus.vert 4/4 scenes pass, ...)"; "" without blame.
+std::string blame_text(const TaskGrade& task);
 
 // Pretty JSON (invalid UTF-8 replaced) + newline through write_file_atomic;
 // Error(output) naming the file on failure.

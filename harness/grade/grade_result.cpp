@@ -37,6 +37,25 @@ SceneGrade scene_from_json(const nlohmann::json& j) {
   return s;
 }
 
+nlohmann::json blame_run_json(const BlameRun& r) {
+  return {{"status", r.status}, {"passing", r.passing}, {"scenes", r.scenes}};
+}
+
+BlameRun blame_run_from_json(const nlohmann::json& j) {
+  return {j.at("status").get<std::string>(), j.at("passing").get<std::size_t>(), j.at("scenes").get<std::size_t>()};
+}
+
+nlohmann::json blame_json(const TaskBlame& b) {
+  return {{"file", b.file},
+          {"with_reference_vert", blame_run_json(b.with_reference_vert)},
+          {"with_reference_frag", blame_run_json(b.with_reference_frag)}};
+}
+
+TaskBlame blame_from_json(const nlohmann::json& j) {
+  return {j.at("file").get<std::string>(), blame_run_from_json(j.at("with_reference_vert")),
+          blame_run_from_json(j.at("with_reference_frag"))};
+}
+
 }  // namespace
 
 const char* task_status_name(TaskStatus status) {
@@ -85,6 +104,7 @@ nlohmann::json task_json(const TaskGrade& g) {
                       {"log", g.log},             {"file", g.file},
                       {"line", nullptr},          {"driver", g.driver}};
   if (g.line) j["line"] = *g.line;
+  if (g.blame) j["blame"] = blame_json(*g.blame);
   return j;
 }
 
@@ -101,6 +121,7 @@ TaskGrade task_from_json(const nlohmann::json& j) {
     g.file = j.at("file").get<std::string>();
     if (j.at("line").is_number_integer()) g.line = j.at("line").get<int>();
     g.driver = j.at("driver");
+    if (j.contains("blame")) g.blame = blame_from_json(j.at("blame"));
     return g;
   } catch (const nlohmann::json::exception& e) {
     throw Error(ExitCode::input, std::string("grade-task result: ") + e.what());

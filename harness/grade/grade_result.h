@@ -27,6 +27,21 @@ struct SceneGrade {
   std::string reason;           // why it failed without a comparison; "" otherwise
 };
 
+// One of blame's two extra gradings (docs/grading.md, "Blame").
+struct BlameRun {
+  std::string status = "fail";  // task_status_name of that grading
+  std::size_t passing = 0;      // scenes PASS or WARN
+  std::size_t scenes = 0;
+};
+
+// Which file a partial or failing task's trouble is in: "torus.vert", the
+// fragment shader's name, "both files together" or "both".
+struct TaskBlame {
+  std::string file;
+  BlameRun with_reference_vert;  // A: the student's fragment shader, the reference torus.vert
+  BlameRun with_reference_frag;  // B: the reference fragment shader, the student's torus.vert
+};
+
 struct TaskGrade {
   int task = 0;
   TaskStatus status = TaskStatus::fail;
@@ -38,6 +53,7 @@ struct TaskGrade {
   std::string file;                // the file the reason is about, if one
   std::optional<int> line;         // the first line the log names, if any
   nlohmann::json driver;           // GL_VENDOR etc. of the child, null if unknown
+  std::optional<TaskBlame> blame;  // set by the parent for partial and fail only
 };
 
 bool scene_passes(const SceneGrade& scene);  // PASS or WARN

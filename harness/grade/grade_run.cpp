@@ -19,12 +19,14 @@ std::string last_line(const std::string& text) {
   return text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
 }
 
-std::vector<std::string> child_argv(const GradeOptions& o, int task, const FileCheck& vert, const FileCheck& frag,
-                                    const std::vector<fs::path>& scenes) {
+// `sheen grade-task` of vert + frag; save_dir "" keeps no pictures.
+std::vector<std::string> child_argv(const GradeOptions& o, int task, const fs::path& vert, const fs::path& frag,
+                                    const std::vector<fs::path>& scenes, const fs::path& save_dir) {
   std::vector<std::string> argv{o.self.string(), "grade-task", "--task", std::to_string(task),
-                                "--vert", vert.path.string(), "--frag", frag.path.string(),
+                                "--vert", vert.string(), "--frag", frag.string(),
                                 "--golden", o.roots.golden.string(), "--scenes-root", o.roots.scenes.string(),
-                                "--gpu", o.gpu, "--save", grade_images_folder(o).string()};
+                                "--gpu", o.gpu};
+  if (!save_dir.empty()) argv.insert(argv.end(), {"--save", save_dir.string()});
   if (o.strict) argv.push_back("--strict");
   for (const auto& s : scenes) argv.push_back(s.string());
   return argv;
@@ -60,7 +62,34 @@ void fill_unrun_scenes(TaskGrade& grade, const std::vector<fs::path>& scenes) {
   }
 }
 
+// One task graded in a child process, isolated and limited like any other.
+TaskGrade grade_in_child(const GradeOptions& o, int task, const fs::path& vert, const fs::path& frag,
+                         const std::vector<fs::path>& scenes, const fs::path& save_dir) {
+  return task_from_outcome(task, run_child(child_argv(o, task, vert, frag, scenes, save_dir), o.limits),
+                           o.limits.timeout_s);
+}
+
+BlameRun blame_run(const TaskGrade& g) {
+  return {task_status_name(g.status), scenes_passing(g), g.scenes.size()};
+}
+
+// A and B of docs/grading.md, "Blame"; their pictures are not kept.
+TaskBlame blame_task(const GradeOptions& o, int task, const FileCheck& vert, const FileCheck& frag,
+                     const std::string& frag_name, const std::vector<fs::path>& scenes) {
+  const TaskGrade a = grade_in_child(o, task, o.reference / kVertexFileName, frag.path, scenes, {});
+  const TaskGrade b = grade_in_child(o, task, vert.path, o.reference / frag_name, scenes, {});
+  return {blame_file(a.status == TaskStatus::pass, b.status == TaskStatus::pass, frag_name), blame_run(a),
+          blame_run(b)};
+}
+
 }  // namespace
+
+std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name) {
+  if (a_passes && b_passes) return "both files together";
+  if (a_passes) return kVertexFileName;
+  if (b_passes) return frag_name;
+  return "both";
+}
 
 TaskGrade grade_submission_task(const GradeOptions& o, int task) {
   const std::vector<fs::path> scenes = grading_scenes(o.roots, task);
@@ -73,7 +102,9 @@ TaskGrade grade_submission_task(const GradeOptions& o, int task) {
     grade = failed_task(task, bad.status, bad.reason);
     grade.file = vert.ok ? frag_name : kVertexFileName;
   } else {
-    grade = task_from_outcome(task, run_child(child_argv(o, task, vert, frag, scenes), o.limits), o.limits.timeout_s);
+    grade = grade_in_child(o, task, vert.path, frag.path, scenes, grade_images_folder(o));
+    if (grade.status == TaskStatus::partial || grade.status == TaskStatus::fail)
+      grade.blame = blame_task(o, task, vert, frag, frag_name, scenes);
   }
   fill_unrun_scenes(grade, scenes);
   return grade;

@@ -22,6 +22,8 @@ struct GradeOptions {
   GoldenRoots roots;
   std::string gpu = "surfaceless";
   std::filesystem::path self = "/proc/self/exe";  // the sheen binary the children run
+  // The reference shaders blame grades against (docs/grading.md, "Blame").
+  std::filesystem::path reference = std::filesystem::path(SHEEN_SOURCE_DIR) / "glsl";
 };
 
 // OUT: --out, or out/grade/<dir name>.
@@ -34,8 +36,14 @@ GradeReport new_grade_report(const GradeOptions& options);
 // Removes the previous run's pictures, so a report never shows stale ones.
 void clear_grade_images(const GradeOptions& options);
 // Task N: its files checked, then graded in a child process (which saves its
-// pictures under grade_images_folder). Safe to call from several threads.
+// pictures under grade_images_folder); a partial or failing task is blamed
+// with two more children. Safe to call from several threads.
 TaskGrade grade_submission_task(const GradeOptions& options, int task);
+// The blame rule: A = the student's fragment shader with the reference
+// torus.vert passes, B = the reference fragment shader with the student's
+// torus.vert passes.
+std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name);
+
 // OUT/grade.json, the HTML report, and --json / --gradescope when given.
 void write_grade_outputs(const GradeOptions& options, const GradeReport& report);
 

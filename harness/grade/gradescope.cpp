@@ -9,6 +9,7 @@ namespace sheen {
 std::string gradescope_output(const TaskGrade& t) {
   std::string text = fmt::format("status: {}\nleniency: {}\n", task_status_name(t.status), t.leniency);
   if (!t.reason.empty()) text += "reason: " + t.reason + "\n";
+  if (t.blame) text += blame_text(t) + "\n";
   for (const auto& s : t.scenes) {
     if (scene_passes(s)) continue;
     text += fmt::format("failing scene {}: max_error {:.4f}, {} pixels failing, {} non-finite", s.scene,

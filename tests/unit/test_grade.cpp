@@ -111,6 +111,21 @@ TEST(GradeResult, TaskJsonRoundTripsAndSurvivesInvalidUtf8) {
   EXPECT_EQ(back.line, 4);
   EXPECT_NE(back.log.find("bad bytes"), std::string::npos);
   EXPECT_THROW(task_from_json(nlohmann::json::parse(R"({"task": 1})")), Error);
+  EXPECT_FALSE(back.blame);
+  g.blame = TaskBlame{"torus.vert", {"pass", 4, 4}, {"fail", 1, 4}};
+  const TaskGrade blamed = task_from_json(task_json(g));
+  ASSERT_TRUE(blamed.blame);
+  EXPECT_EQ(blamed.blame->file, "torus.vert");
+  EXPECT_EQ(blamed.blame->with_reference_vert.passing, 4u);
+  EXPECT_EQ(blamed.blame->with_reference_frag.status, "fail");
+  EXPECT_EQ(blamed.blame->with_reference_frag.passing, 1u);
+}
+
+TEST(GradeResult, BlameRuleNamesTheFileThatFailsWithTheReference) {
+  EXPECT_EQ(blame_file(true, false, "02_diffuse.frag"), "torus.vert");
+  EXPECT_EQ(blame_file(false, true, "02_diffuse.frag"), "02_diffuse.frag");
+  EXPECT_EQ(blame_file(true, true, "02_diffuse.frag"), "both files together");
+  EXPECT_EQ(blame_file(false, false, "02_diffuse.frag"), "both");
 }
 
 // ---- the child process runner ----
@@ -205,21 +220,35 @@ const Graded& graded(const std::string& name, const std::string& args = "", fs::
 }
 
 using Statuses = std::array<const char*, kTaskCount>;
+using Blames = std::array<const char*, kTaskCount>;  // nullptr: no "blame" field
 constexpr const char* P = "pass";
 
-// Every task's status and the total must be exactly these.
-void expect_grades(const Graded& g, const Statuses& statuses, double total) {
+// Every task's status, blame and the total must be exactly these.
+void expect_grades(const Graded& g, const Statuses& statuses, double total, const Blames& blames = {}) {
   ASSERT_TRUE(g.doc.is_object()) << g.output;
   EXPECT_EQ(g.doc["score"].get<double>(), total) << g.output;
   ASSERT_EQ(g.doc["tasks"].size(), static_cast<std::size_t>(kTaskCount)) << g.output;
   for (int t = 0; t < kTaskCount; ++t) {
     const auto& task = g.doc["tasks"][static_cast<std::size_t>(t)];
     EXPECT_EQ(task["status"], statuses[static_cast<std::size_t>(t)]) << "task " << t << "\n" << g.output;
+    const char* blame = blames[static_cast<std::size_t>(t)];
+    if (blame) EXPECT_EQ(task.value("/blame/file"_json_pointer, ""), blame) << "task " << t << "\n" << g.output;
+    else EXPECT_FALSE(task.contains("blame")) << "task " << t << "\n" << g.output;
   }
   EXPECT_EQ(g.code, total == 100.0 ? 0 : 1) << g.output;
 }
 
 const nlohmann::json& task_of(const Graded& g, int task) { return g.doc["tasks"][static_cast<std::size_t>(task)]; }
+
+// Task `task`'s blame gradings: A (reference torus.vert) and B (reference
+// fragment shader) passed these many of 4 scenes.
+void expect_blame_counts(const Graded& g, int task, int a_passing, int b_passing) {
+  const nlohmann::json& b = task_of(g, task)["blame"];
+  EXPECT_EQ(b["with_reference_vert"]["passing"], a_passing) << b;
+  EXPECT_EQ(b["with_reference_frag"]["passing"], b_passing) << b;
+  EXPECT_EQ(b["with_reference_vert"]["scenes"], 4) << b;
+  EXPECT_EQ(b["with_reference_frag"]["scenes"], 4) << b;
+}
 
 TEST(GradeSubmission, ReferenceScores100) {
   const Graded& g = graded("reference");
@@ -233,9 +262,18 @@ TEST(GradeSubmission, ReferenceScores100) {
   EXPECT_NE(g.output.find("score 100.0 / 100"), std::string::npos) << g.output;
 }
 
+// Starter: its red 00_red.frag is right, so task 0 passes with the reference
+// torus.vert (A) and blames torus.vert; every other red shader fails with the
+// reference torus.vert too, and the flat, zero-varying torus.vert fails every
+// reference shader (B): "both".
 TEST(GradeSubmission, StarterFailsEveryTask) {
   const char* F = "fail";
-  expect_grades(graded("starter"), {F, F, F, F, F, F, F, F, F, F}, 0.0);
+  const char* V = "torus.vert";
+  const char* B = "both";
+  const Graded& g = graded("starter");
+  expect_grades(g, {F, F, F, F, F, F, F, F, F, F}, 0.0, {V, B, B, B, B, B, B, B, B, B});
+  expect_blame_counts(g, 0, 4, 0);
+  for (int t = 1; t < kTaskCount; ++t) expect_blame_counts(g, t, 0, 0);
 }
 
 TEST(GradeSubmission, InfiniteLoopTimesOutAndOnlyThatTask) {
@@ -256,18 +294,25 @@ TEST(GradeSubmission, CompileErrorNamesFileLineAndLog) {
 
 TEST(GradeSubmission, NanOutputFailsItsTask) {
   const Graded& g = graded("nan_output");
-  expect_grades(g, {P, P, P, P, P, "fail", P, P, P, P}, 90.0);
+  expect_grades(g, {P, P, P, P, P, "fail", P, P, P, P}, 90.0,
+                {nullptr, nullptr, nullptr, nullptr, nullptr, "05_diffspec.frag"});
   EXPECT_NE(task_of(g, 5)["reason"].get<std::string>().find("NaN output"), std::string::npos);
   EXPECT_GT(task_of(g, 5)["scenes"][0]["nonfinite"].get<int>(), 0);
 }
 
-TEST(GradeSubmission, SwappedRadiiFailEverything) {
+TEST(GradeSubmission, SwappedRadiiFailEverythingAndBlameTorusVert) {
   const char* F = "fail";
-  expect_grades(graded("swapped_radii"), {F, F, F, F, F, F, F, F, F, F}, 0.0);
+  const char* V = "torus.vert";
+  const Graded& g = graded("swapped_radii");
+  expect_grades(g, {F, F, F, F, F, F, F, F, F, F}, 0.0, {V, V, V, V, V, V, V, V, V, V});
+  for (int t = 0; t < kTaskCount; ++t) expect_blame_counts(g, t, 4, 0);
+  EXPECT_NE(g.output.find("task 3: 4 of 4 scenes fail; blame torus.vert"), std::string::npos) << g.output;
 }
 
-TEST(GradeSubmission, MissingAmbientFailsTask2) {
-  expect_grades(graded("no_ambient"), {P, P, "fail", P, P, P, P, P, P, P}, 90.0);
+TEST(GradeSubmission, MissingAmbientFailsTask2AndBlamesItsShader) {
+  const Graded& g = graded("no_ambient");
+  expect_grades(g, {P, P, "fail", P, P, P, P, P, P, P}, 90.0, {nullptr, nullptr, "02_diffuse.frag"});
+  expect_blame_counts(g, 2, 0, 4);
 }
 
 TEST(GradeSubmission, MissingFileScoresZeroForItsTaskOnly) {
