@@ -4,12 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <fstream>
 
 #include "cpu/cpu_renderer.h"
 #include "golden/check_report.h"
 #include "image/image_io.h"
-#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace sheen::cli {
@@ -138,11 +136,11 @@ int render_gpu(const RenderJobOptions& options, std::vector<Scene>& scenes, std:
 }
 
 int render_reference(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+  if (!options.vertex_file.empty() || !options.fragment_file.empty())
+    throw Error(ExitCode::usage, "--vert/--frag: the CPU reference renders only the shaders it has twins of");
   AssetLibrary assets(asset_options(options));
   for (Scene& scene : scenes) {
     const fs::path file = output_path(options, scene, scenes.size());
-    if (!options.vertex_file.empty() || !options.fragment_file.empty())
-      throw Error(ExitCode::usage, "--vert/--frag: the CPU reference renders only the shaders it has twins of");
     auto start = std::chrono::steady_clock::now();
     ImageF image = render_cpu(scene, assets);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -194,6 +194,7 @@ struct GlRenderer::Impl {
   std::unique_ptr<GlProgram> backdrop_program;
   std::unique_ptr<GlProgram> marker_program;
   std::map<std::string, GLuint> textures;  // key: kind | content hash of level 0 (each face)
+  std::map<const void*, std::string> content_keys;  // asset object -> its texture key
   std::map<std::pair<int, int>, MeshBuffers> grids;
   MeshBuffers sphere, cube;
   Framebuffer framebuffer;
@@ -271,14 +272,27 @@ struct GlRenderer::Impl {
 
   // Uploaded textures are keyed by content (the hash of level 0 of each
   // face), so scenes that name one image differently share one texture.
+  // The AssetLibrary keeps each image for its lifetime, which spans this
+  // renderer's, so each object is hashed once, not once per frame.
+  template <class Hash>
+  const std::string& content_key(const void* object, Hash hash) {
+    auto it = content_keys.find(object);
+    if (it == content_keys.end()) it = content_keys.emplace(object, hash()).first;
+    return it->second;
+  }
+
   GLuint texture_2d(const char* kind, const MipChain& mips, RenderStats& stats) {
-    const std::string key = fmt::format("{}|{:016x}", kind, content_hash(mips.levels.at(0)));
+    const std::string& key =
+        content_key(&mips, [&] { return fmt::format("{}|{:016x}", kind, content_hash(mips.levels.at(0))); });
     return texture(key, stats, [&] { return upload_texture_2d(mips); });
   }
 
   GLuint cube_texture(const CubeMips& faces, RenderStats& stats) {
-    std::string key = "cube";
-    for (const MipChain& face : faces) key += fmt::format("|{:016x}", content_hash(face.levels.at(0)));
+    const std::string& key = content_key(&faces, [&] {
+      std::string k = "cube";
+      for (const MipChain& face : faces) k += fmt::format("|{:016x}", content_hash(face.levels.at(0)));
+      return k;
+    });
     return texture(key, stats, [&] { return upload_cube_map(faces); });
   }
 
@@ -294,7 +308,8 @@ struct GlRenderer::Impl {
       bind(GL_TEXTURE_2D, kDecalUnit, texture_2d("decal", assets.decal_mips(scene.decal, base), stats));
     if (all || p.uses("heightField")) {
       const Image8& height = assets.height_map(scene.height_map, base);
-      const std::string key = fmt::format("height|{:016x}", content_hash(height));
+      const std::string& key =
+          content_key(&height, [&] { return fmt::format("height|{:016x}", content_hash(height)); });
       bind(GL_TEXTURE_2D, kHeightFieldUnit,
            texture(key, stats, [&] { return upload_texture_2d(build_mip_chain(height)); }));
     }
