@@ -35,6 +35,10 @@ class QuadTextures {
   explicit QuadTextures(TextureModel model = TextureModel::exact) : model_(model) {}
 
   void bind(const BoundTextures* textures) { textures_ = textures; }
+  // The four fragments sit one pixel apart unless told otherwise: the exact
+  // renderer runs its quads h pixels apart and sets 1 / h, so the differences
+  // become derivatives per pixel.
+  void set_derivative_scale(double per_pixel) { derivative_scale_ = per_pixel; }
 
   // Starts one run of the twin for fragment k (0..3) in stage `stage`.
   void begin(int stage, int fragment) {
@@ -77,6 +81,7 @@ class QuadTextures {
   [[noreturn]] static void fail_call(const char* what);
 
   TextureModel model_;
+  double derivative_scale_ = 1.0;
   const BoundTextures* textures_ = nullptr;
   std::array<Call, kMaxCalls> calls_{};
   int stage_ = 0;

@@ -158,9 +158,14 @@ glm::dvec4 sample_2d(const MipChain& mips, Wrap wrap, const glm::dvec2& st, cons
 
 glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
                        const std::array<glm::dvec3, 4>& quad, TextureModel model) {
+  return sample_cube(mips, direction, quad[1] - quad[0], quad[2] - quad[0], model);
+}
+
+glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction, const glm::dvec3& ddx,
+                       const glm::dvec3& ddy, TextureModel model) {
   const CubeFaceCoord c = select_cube_face(direction);
-  const glm::dvec2 dx = face_coord_derivative(c.face, direction, quad[1] - quad[0]);
-  const glm::dvec2 dy = face_coord_derivative(c.face, direction, quad[2] - quad[0]);
+  const glm::dvec2 dx = face_coord_derivative(c.face, direction, ddx);
+  const glm::dvec2 dy = face_coord_derivative(c.face, direction, ddy);
   return sample_2d(mips[c.face], Wrap::clamp_to_edge, {c.s, c.t}, dx, dy, model);
 }
 

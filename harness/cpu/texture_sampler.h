@@ -96,5 +96,9 @@ inline glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm
 // model's bounds on rho apply to these face coordinates' derivatives.
 glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
                        const std::array<glm::dvec3, 4>& quad, TextureModel model = TextureModel::exact);
+// The same with the direction's screen-space derivatives given explicitly
+// (the exact renderer's differentiated rays).
+glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction, const glm::dvec3& ddx,
+                       const glm::dvec3& ddy, TextureModel model = TextureModel::exact);
 
 }  // namespace sheen::cpu

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "golden_test_util.h"
+#include "grade_test_util.h"
 #include "grade/child_process.h"
 #include "grade/grade_result.h"
 #include "grade/grade_run.h"
@@ -23,14 +24,7 @@ using golden_test::read_file;
 using golden_test::write_file;
 namespace fs = std::filesystem;
 
-fs::path tmp_dir(const std::string& name) {
-  const fs::path dir = fs::path(SHEEN_TEST_TMP) / "grade" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-fs::path submissions() { return fs::path(SHEEN_SOURCE_DIR) / "tests/submissions"; }
+using namespace grade_test;
 
 // ---- leniency ----
 
@@ -194,61 +188,6 @@ TEST(GradeChild, ASignalIsACrashNamingIt) {
 }
 
 // ---- whole submissions through the sheen binary ----
-
-struct Graded {
-  int code = -1;
-  std::string output;
-  nlohmann::json doc;
-};
-
-// `sheen grade tests/submissions/NAME ARGS`, once per (name, args).
-const Graded& graded(const std::string& name, const std::string& args = "", fs::path dir = {}) {
-  static std::map<std::string, Graded> cache;
-  const std::string key = name + " " + args;
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  if (dir.empty()) dir = submissions() / name;
-  const fs::path work = tmp_dir("sub_" + name + (args.empty() ? "" : "_args"));
-  const std::string line = std::string(SHEEN_BINARY) + " grade " + dir.string() + " --out " + (work / "out").string() +
-                           " --json " + (work / "result.json").string() + " " + args + " >" +
-                           (work / "log.txt").string() + " 2>&1";
-  const int status = std::system(line.c_str());
-  Graded g;
-  g.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  g.output = read_file(work / "log.txt");
-  if (fs::exists(work / "result.json")) g.doc = nlohmann::json::parse(read_file(work / "result.json"));
-  return cache[key] = g;
-}
-
-using Statuses = std::array<const char*, kTaskCount>;
-using Blames = std::array<const char*, kTaskCount>;  // nullptr: no "blame" field
-constexpr const char* P = "pass";
-
-// Every task's status, blame and the total must be exactly these.
-void expect_grades(const Graded& g, const Statuses& statuses, double total, const Blames& blames = {}) {
-  ASSERT_TRUE(g.doc.is_object()) << g.output;
-  EXPECT_EQ(g.doc["score"].get<double>(), total) << g.output;
-  ASSERT_EQ(g.doc["tasks"].size(), static_cast<std::size_t>(kTaskCount)) << g.output;
-  for (int t = 0; t < kTaskCount; ++t) {
-    const auto& task = g.doc["tasks"][static_cast<std::size_t>(t)];
-    EXPECT_EQ(task["status"], statuses[static_cast<std::size_t>(t)]) << "task " << t << "\n" << g.output;
-    const char* blame = blames[static_cast<std::size_t>(t)];
-    if (blame) EXPECT_EQ(task.value("/blame/file"_json_pointer, ""), blame) << "task " << t << "\n" << g.output;
-    else EXPECT_FALSE(task.contains("blame")) << "task " << t << "\n" << g.output;
-  }
-  EXPECT_EQ(g.code, total == 100.0 ? 0 : 1) << g.output;
-}
-
-const nlohmann::json& task_of(const Graded& g, int task) { return g.doc["tasks"][static_cast<std::size_t>(task)]; }
-
-// Task `task`'s blame gradings: A (reference torus.vert) and B (reference
-// fragment shader) passed these many of 4 scenes.
-void expect_blame_counts(const Graded& g, int task, int a_passing, int b_passing) {
-  const nlohmann::json& b = task_of(g, task)["blame"];
-  EXPECT_EQ(b["with_reference_vert"]["passing"], a_passing) << b;
-  EXPECT_EQ(b["with_reference_frag"]["passing"], b_passing) << b;
-  EXPECT_EQ(b["with_reference_vert"]["scenes"], 4) << b;
-  EXPECT_EQ(b["with_reference_frag"]["scenes"], 4) << b;
-}
 
 TEST(GradeSubmission, ReferenceScores100) {
   const Graded& g = graded("reference");
