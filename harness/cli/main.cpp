@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   sheen::cli::add_golden_command(app, exit_code);
   sheen::cli::add_check_command(app, exit_code);
   sheen::cli::add_grade_command(app, exit_code);
+  sheen::cli::add_bench_command(app, exit_code);
+  sheen::cli::add_stress_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
