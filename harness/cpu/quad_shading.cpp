@@ -9,7 +9,8 @@ namespace {
 
 using Varyings = std::array<double, kMaxVaryings>;
 
-constexpr unsigned kAllFragments = 0xF;
+// Fragments 0, 1, 2 give every texture call's derivatives (quad_textures.h).
+constexpr unsigned kDerivativeFragments = 0x7;
 
 // A quad as the primitive hands it over: which fragments are covered, their
 // depths, and the (up to three) vertices whose varyings are interpolated.
@@ -37,14 +38,16 @@ unsigned depth_test(const QuadInput& q, Framebuffer& fb) {
   return passed;
 }
 
-// Runs the lockstep stages of quad_textures.h; returns the number of texture
-// calls per fragment. Each call is resolved for all four fragments while a
-// later call may need its result, and for `shaded` ones only at the last.
-int run_texture_stages(const DrawState& draw, const std::array<Varyings, 4>& varyings, unsigned shaded,
-                       QuadTextures& textures) {
+// Runs the lockstep stages of quad_textures.h for the `needed` fragments
+// (needs_varyings); returns the number of texture calls per fragment. Each
+// call is resolved for them while a later call may need its result, and for
+// `shaded` ones only at the last.
+int run_texture_stages(const DrawState& draw, const std::array<Varyings, 4>& varyings, unsigned needed,
+                       unsigned shaded, QuadTextures& textures) {
   int calls = -1;
   for (int stage = 0; calls < 0 || stage < calls; ++stage) {
     for (int k = 0; k < 4; ++k) {
+      if ((needed & (1u << k)) == 0) continue;
       textures.begin(stage, k);
       run_twin(draw, varyings[k], textures);
       const int n = textures.end();
@@ -52,15 +55,17 @@ int run_texture_stages(const DrawState& draw, const std::array<Varyings, 4>& var
       if (n != calls) fail_control_flow();
     }
     if (calls == 0) break;
-    textures.resolve(stage, stage + 1 < calls ? kAllFragments : shaded);
+    textures.resolve(stage, stage + 1 < calls ? needed : shaded);
   }
   return calls;
 }
 
-// Which fragments need varyings: all four when the twin samples textures
-// (derivatives), else only those that are shaded.
+// Which fragments need varyings (and twin runs): the derivative fragments
+// and the shaded ones when the twin samples textures, else only the shaded.
+// An unshaded fragment 3 is left out: nothing it computes reaches a
+// derivative or a pixel.
 unsigned needs_varyings(const DrawState& draw, unsigned passed) {
-  return draw.fragment->samplers != 0 ? kAllFragments : passed;
+  return draw.fragment->samplers != 0 ? (kDerivativeFragments | passed) : passed;
 }
 
 // `weights(k)` gives fragment k's perspective-correct vertex weights.
@@ -76,7 +81,8 @@ void shade(const QuadInput& q, unsigned passed, const DrawState& draw, Weights&&
                 draw.vertices[q.id[2]].varyings.data(), count, varyings[k].data());
   }
   textures.bind(&draw.textures);
-  const int stages = draw.fragment->samplers != 0 ? run_texture_stages(draw, varyings, passed, textures) : 0;
+  const int stages =
+      draw.fragment->samplers != 0 ? run_texture_stages(draw, varyings, interpolated, passed, textures) : 0;
   for (int k = 0; k < 4; ++k) {
     if ((passed & (1u << k)) == 0) continue;
     textures.begin(stages, k);

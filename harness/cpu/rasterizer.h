@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -79,6 +80,31 @@ inline bool covers(const RasterTriangle& t, const std::array<std::int64_t, 3>& e
   return true;
 }
 
+// The quads [n0, n1) of a row that can have a covered fragment, n counting
+// quads from the row's first. Edge i at quad n's fragment 0 is
+// row[i] + n * 2 step_x[i]; the quad's largest value of it adds `slack[i]`
+// (the positive steps). Where that largest value is negative for some edge
+// no fragment of the quad is covered, so leaving such quads out visits
+// exactly the quads with a non-empty mask. Exact integer arithmetic.
+inline std::pair<std::int64_t, std::int64_t> coverable_quads(const std::array<std::int64_t, 3>& row,
+                                                             const std::array<std::int64_t, 3>& step_x,
+                                                             const std::array<std::int64_t, 3>& slack,
+                                                             std::int64_t count) {
+  std::int64_t n0 = 0, n1 = count;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t top = row[i] + slack[i], step = 2 * step_x[i];  // top + n step >= 0 needed
+    if (step == 0) {
+      if (top < 0) return {0, 0};
+    } else if (step > 0) {
+      n0 = std::max(n0, top >= 0 ? 0 : (-top + step - 1) / step);  // ceil(-top / step)
+    } else {
+      if (top < 0) return {0, 0};
+      n1 = std::min(n1, top / -step + 1);  // floor(top / -step) + 1
+    }
+  }
+  return {n0, std::max(n0, n1)};
+}
+
 // Calls visit(const Quad&) for each quad of `rect` (even-aligned) that has a
 // covered fragment, bottom to top, left to right.
 template <class Visit>
@@ -87,20 +113,26 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
   const int y0 = std::max(rect.y0, t.bounds.y0), y1 = std::min(rect.y1, t.bounds.y1);
   if (x0 >= x1 || y0 >= y1) return;
   const int qx0 = x0 & ~1, qy0 = y0 & ~1;
-  std::array<std::int64_t, 3> base{}, step_x{}, step_y{};
+  const std::int64_t quads_per_row = (x1 - qx0 + 1) / 2;
+  std::array<std::int64_t, 3> base{}, step_x{}, step_y{}, slack{};
   for (int i = 0; i < 3; ++i) {
     base[i] = edge_at(t, i, qx0, qy0);
     step_x[i] = edge_at(t, i, qx0 + 1, qy0) - base[i];
     step_y[i] = edge_at(t, i, qx0, qy0 + 1) - base[i];
+    slack[i] = std::max<std::int64_t>(step_x[i], 0) + std::max<std::int64_t>(step_y[i], 0);
   }
-  // Edge values are stepped by exact int64 additions: the same numbers as
+  // Edge values are stepped by exact int64 arithmetic: the same numbers as
   // evaluating each centre afresh, with fewer multiplications in this loop
-  // (inlined into render_tiles, third in the profile).
+  // (inlined into render_tiles, third in the profile). Each row skips the
+  // quads that no edge test can pass (large backdrop triangles' bounds cover
+  // many tiles they do not touch).
   Quad q;
   std::array<std::int64_t, 3> row = base;  // at (q.x, q.y) = (qx0, q.y)
   for (q.y = qy0; q.y < y1; q.y += 2) {
-    std::array<std::int64_t, 3> e = row;  // at (q.x, q.y)
-    for (q.x = qx0; q.x < x1; q.x += 2) {
+    const auto [n0, n1] = coverable_quads(row, step_x, slack, quads_per_row);
+    std::array<std::int64_t, 3> e{};  // at (q.x, q.y)
+    for (int i = 0; i < 3; ++i) e[i] = row[i] + n0 * 2 * step_x[i];
+    for (q.x = qx0 + static_cast<int>(2 * n0); q.x < qx0 + 2 * n1; q.x += 2) {
       q.mask = 0;
       for (int k = 0; k < 4; ++k) {
         const int px = q.x + (k & 1), py = q.y + (k >> 1);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "assets/cube_map_faces.h"
 
 namespace sheen::cpu {
 namespace {
@@ -21,17 +20,18 @@ double floor_of(double x) {
 // Beyond 2^52 texels a double has no fraction left: wrapping is meaningless.
 constexpr double kMaxTexelCoordinate = 4503599627370496.0;
 
-// floor(x) wrapped into [0, size) as the wrap mode says; x is finite.
-int wrap_index(double x, int size, Wrap wrap) {
-  if (wrap == Wrap::repeat) {
-    const double m = x - size * floor_of(x / size);  // mod, in [0, size]
-    const int i = static_cast<int>(m);
-    return i >= size ? 0 : i;
-  }
-  if (x < 0.0) return 0;
-  if (x > size - 1) return size - 1;
-  return static_cast<int>(x);
+// floor(x) mod size for REPEAT; x is an integral double. For 0 <= x < size
+// (most lookups) x / size < 1, so the general x - size * floor(x / size) is
+// x - 0 = x exactly: the division is skipped, not the rounding changed.
+int repeat_index(double x, int size) {
+  if (x >= 0.0 && x < size) return static_cast<int>(x);
+  const double m = x - size * floor_of(x / size);  // mod, in [0, size]
+  const int i = static_cast<int>(m);
+  return i >= size ? 0 : i;
 }
+
+// CLAMP_TO_EDGE of texel n (the integral floor, exactly converted).
+int clamp_index(std::int64_t n, int size) { return static_cast<int>(std::clamp<std::int64_t>(n, 0, size - 1)); }
 
 glm::dvec2 level_size(const Image8& level) {
   return {static_cast<double>(level.width), static_cast<double>(level.height)};
@@ -58,15 +58,64 @@ double rho_bound(const glm::dvec2& dx, const glm::dvec2& dy, TextureModel model)
 using Texels = std::array<const std::uint8_t*, 4>;
 using Weights = std::array<double, 4>;
 
+// Byte k as a double: the value the int -> double conversion of k gives, so
+// the sums are unchanged; one load replaces a conversion per texel channel.
+struct ByteValues {
+  std::array<double, 256> value{};
+  ByteValues() {
+    for (int k = 0; k < 256; ++k) value[k] = static_cast<double>(k);
+  }
+};
+const ByteValues kByteValues;
+
 // Their weighted sum, channel by channel; table 15.1: missing G, B read 0,
 // A reads 1.
 template <int Channels>
 glm::dvec4 blend(const Texels& t, const Weights& w) {
+  const double* b = kByteValues.value.data();
   glm::dvec4 result(0.0, 0.0, 0.0, 1.0);
   for (int c = 0; c < Channels; ++c) {
-    result[c] = (w[0] * t[0][c] + w[1] * t[1][c] + w[2] * t[2][c] + w[3] * t[3][c]) * kByte;
+    result[c] = (w[0] * b[t[0][c]] + w[1] * b[t[1][c]] + w[2] * b[t[2][c]] + w[3] * b[t[3][c]]) * kByte;
   }
   return result;
+}
+
+glm::dvec4 blend_channels(int channels, const Texels& t, const Weights& w) {
+  switch (channels) {  // the profiler's hottest loop: a constant trip count unrolls it
+    case 0: return glm::dvec4(0.0, 0.0, 0.0, 1.0);
+    case 1: return blend<1>(t, w);
+    case 2: return blend<2>(t, w);
+    case 3: return blend<3>(t, w);
+    default: return blend<4>(t, w);
+  }
+}
+
+// sample_bilinear for one wrap mode and weight precision, so the hot path
+// has no mode tests left in it.
+template <Wrap W, bool Weights8>
+glm::dvec4 bilinear(const Image8& level, const glm::dvec2& st) {
+  const double u = st.s * level.width - 0.5, v = st.t * level.height - 0.5;
+  if (!(std::abs(u) < kMaxTexelCoordinate && std::abs(v) < kMaxTexelCoordinate)) return glm::dvec4(0.0);
+  const double fu = floor_of(u), fv = floor_of(v);
+  const double alpha = Weights8 ? weight8(u - fu) : u - fu, beta = Weights8 ? weight8(v - fv) : v - fv;
+  int i0, i1, j0, j1;
+  if constexpr (W == Wrap::repeat) {  // wrap(x + 1) = (wrap(x) + 1) mod size
+    i0 = repeat_index(fu, level.width);
+    j0 = repeat_index(fv, level.height);
+    i1 = i0 + 1 == level.width ? 0 : i0 + 1;
+    j1 = j0 + 1 == level.height ? 0 : j0 + 1;
+  } else {
+    // |fu|, |fv| < 2^52: integers that int64 holds exactly, and fu + 1 too.
+    const auto nu = static_cast<std::int64_t>(fu), nv = static_cast<std::int64_t>(fv);
+    i0 = clamp_index(nu, level.width);
+    j0 = clamp_index(nv, level.height);
+    i1 = clamp_index(nu + 1, level.width);
+    j1 = clamp_index(nv + 1, level.height);
+  }
+  const Texels t = {&level.pixels[level.index(i0, j0)], &level.pixels[level.index(i1, j0)],
+                    &level.pixels[level.index(i0, j1)], &level.pixels[level.index(i1, j1)]};
+  const Weights w = {(1.0 - alpha) * (1.0 - beta), alpha * (1.0 - beta), (1.0 - alpha) * beta, alpha * beta};
+  return blend_channels(level.channels, t, w);
 }
 
 // lambda = scale * log2(value): 8.7 as log2(rho^2) / 2 (one logarithm, no
@@ -109,25 +158,12 @@ glm::dvec4 fetch_texel(const Image8& level, int i, int j) {
 }
 
 glm::dvec4 sample_bilinear(const Image8& level, Wrap wrap, const glm::dvec2& st, TextureModel model) {
-  const double u = st.s * level.width - 0.5, v = st.t * level.height - 0.5;
-  if (!(std::abs(u) < kMaxTexelCoordinate && std::abs(v) < kMaxTexelCoordinate)) return glm::dvec4(0.0);
-  const double fu = floor_of(u), fv = floor_of(v);
   const bool weights8 = model == TextureModel::filter_unorm8;
-  const double alpha = weights8 ? weight8(u - fu) : u - fu, beta = weights8 ? weight8(v - fv) : v - fv;
-  const int i0 = wrap_index(fu, level.width, wrap), j0 = wrap_index(fv, level.height, wrap);
-  const bool repeat = wrap == Wrap::repeat;  // then wrap(x + 1) = (wrap(x) + 1) mod size
-  const int i1 = repeat ? (i0 + 1 == level.width ? 0 : i0 + 1) : wrap_index(fu + 1.0, level.width, wrap);
-  const int j1 = repeat ? (j0 + 1 == level.height ? 0 : j0 + 1) : wrap_index(fv + 1.0, level.height, wrap);
-  const Texels t = {&level.pixels[level.index(i0, j0)], &level.pixels[level.index(i1, j0)],
-                    &level.pixels[level.index(i0, j1)], &level.pixels[level.index(i1, j1)]};
-  const Weights w = {(1.0 - alpha) * (1.0 - beta), alpha * (1.0 - beta), (1.0 - alpha) * beta, alpha * beta};
-  switch (level.channels) {  // the profiler's hottest loop: a constant trip count unrolls it
-    case 0: return glm::dvec4(0.0, 0.0, 0.0, 1.0);
-    case 1: return blend<1>(t, w);
-    case 2: return blend<2>(t, w);
-    case 3: return blend<3>(t, w);
-    default: return blend<4>(t, w);
+  if (wrap == Wrap::repeat) {
+    return weights8 ? bilinear<Wrap::repeat, true>(level, st) : bilinear<Wrap::repeat, false>(level, st);
   }
+  return weights8 ? bilinear<Wrap::clamp_to_edge, true>(level, st)
+                  : bilinear<Wrap::clamp_to_edge, false>(level, st);
 }
 
 double lod_lambda(const glm::dvec2& size0, const glm::dvec2& dst_dx, const glm::dvec2& dst_dy,
@@ -163,10 +199,14 @@ glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction,
 
 glm::dvec4 sample_cube(const CubeMips& mips, const glm::dvec3& direction, const glm::dvec3& ddx,
                        const glm::dvec3& ddy, TextureModel model) {
-  const CubeFaceCoord c = select_cube_face(direction);
-  const glm::dvec2 dx = face_coord_derivative(c.face, direction, ddx);
-  const glm::dvec2 dy = face_coord_derivative(c.face, direction, ddy);
-  return sample_2d(mips[c.face], Wrap::clamp_to_edge, {c.s, c.t}, dx, dy, model);
+  // select_cube_face (assets/cube_map_faces.h) inlined: the face axes serve
+  // the coordinates and both derivatives (the profiler showed the repeats).
+  const int face = major_axis_face(direction);
+  const FaceAxes a = face_axes(face, direction);
+  const glm::dvec2 st = a.ma == 0.0 ? glm::dvec2(0.5) : glm::dvec2(0.5 * (a.sc / a.ma + 1.0), 0.5 * (a.tc / a.ma + 1.0));
+  const glm::dvec2 dx = face_coord_derivative(a, face_axes(face, ddx));
+  const glm::dvec2 dy = face_coord_derivative(a, face_axes(face, ddy));
+  return sample_2d(mips[face], Wrap::clamp_to_edge, st, dx, dy, model);
 }
 
 }  // namespace sheen::cpu

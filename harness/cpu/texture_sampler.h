@@ -5,6 +5,7 @@
 // a texture without alpha reads alpha 1, one without G, B reads 0 there
 // (table 15.1, conversion to RGBA). Level sizes are each level's own.
 #include <array>
+#include <cmath>
 
 #include <glm/glm.hpp>
 
@@ -78,10 +79,24 @@ inline FaceAxes face_axes(int face, const glm::dvec3& r) {
 // The derivative of the face coordinates s = (sc / ma + 1) / 2,
 // t = (tc / ma + 1) / 2 at direction r (on `face`) along a change dr of the
 // direction, by the quotient rule: ds = (dsc - sc dma / ma) / (2 ma).
-inline glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr) {
-  const FaceAxes a = face_axes(face, r);
-  const FaceAxes d = face_axes(face, dr);  // linear: the derivative of (sc, tc, ma)
+// `a` = face_axes(face, r), `d` = face_axes(face, dr) (linear: the
+// derivative of (sc, tc, ma)).
+inline glm::dvec2 face_coord_derivative(const FaceAxes& a, const FaceAxes& d) {
   return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
+}
+inline glm::dvec2 face_coord_derivative(int face, const glm::dvec3& r, const glm::dvec3& dr) {
+  return face_coord_derivative(face_axes(face, r), face_axes(face, dr));
+}
+
+// select_cube_face's face: the same comparisons (ties to x, then y; the
+// zero vector to +x). face_axes of that face then gives select_cube_face's
+// sc, tc and ma = |major axis| (table 8.19), so s = (sc / ma + 1) / 2 is
+// computed once for the lookup and its derivatives alike.
+inline int major_axis_face(const glm::dvec3& r) {
+  const double ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
+  if (ax >= ay && ax >= az) return r.x >= 0 ? 0 : 1;
+  if (ay >= az) return r.y >= 0 ? 2 : 3;
+  return r.z >= 0 ? 4 : 5;
 }
 
 // 8.13: the face of `direction` (select_cube_face), then the 2D lookup of
