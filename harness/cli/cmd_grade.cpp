@@ -28,6 +28,7 @@ void add_grade_task_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--gpu", in->gpu, "EGL platform");
   cmd->add_flag("--strict", in->strict, "No compiler leniency");
   cmd->add_option("--save", in->save_dir, "Folder for the pictures of failing scenes and one passing one");
+  cmd->add_option("--variant-cache", in->variant_cache, "Folder of cached variant goldens (default: memory only)");
   cmd->add_option("scenes", in->scenes, "The task's grading scenes");
   cmd->callback([in, &exit_code] {
     std::cout << json_text(task_json(grade_task(*in))) << "\n" << std::flush;
@@ -92,6 +93,8 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder (grading scenes under grading/)")
       ->capture_default_str();
   cmd->add_option("--gpu", o->gpu, "EGL platform: surfaceless, device or device:N")->capture_default_str();
+  cmd->add_option("--variant-cache", o->variant_cache,
+                  "Folder of cached variant goldens (default OUT/variant-cache; many: ROOT/variant-cache)");
   cmd->callback([c, &exit_code] { exit_code = run_grade_command(*c); });
   add_grade_task_command(app, exit_code);
 }

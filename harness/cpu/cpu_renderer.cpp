@@ -37,7 +37,7 @@ int thread_count(const CpuRenderOptions& options) {
 ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptions& options) {
   check_scene(scene);
   const SceneFrame frame = make_scene_frame(scene);
-  std::vector<cpu::DrawState> draws = cpu::make_draws(scene, frame, assets);
+  std::vector<cpu::DrawState> draws = cpu::make_draws(scene, frame, assets, options.variant);
 
   cpu::PrimitiveList primitives;
   for (std::size_t i = 0; i < draws.size(); ++i) {

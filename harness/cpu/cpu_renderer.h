@@ -8,6 +8,7 @@
 
 #include "assets/asset_library.h"
 #include "cpu/texture_model.h"
+#include "cpu/twins/twin.h"
 #include "image/image_buf.h"
 #include "scene/scene.h"
 
@@ -18,6 +19,8 @@ struct CpuRenderOptions {
   // The goldens are `exact`; the others feed the tolerance envelope
   // (cpu/tolerance_envelope.h).
   TextureModel texture_model = TextureModel::exact;
+  // The accepted variant the twins run as (grading; docs/grading.md).
+  cpu::TwinVariant variant;
 };
 
 // Version of the reference (rasteriser + sampler + twins); goldens record it.

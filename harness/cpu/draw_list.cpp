@@ -59,9 +59,11 @@ DrawState torus_draw(const Scene& scene, const SceneFrame& frame) {
 
 }  // namespace
 
-std::vector<DrawState> make_draws(const Scene& scene, const SceneFrame& frame, AssetLibrary& assets) {
+std::vector<DrawState> make_draws(const Scene& scene, const SceneFrame& frame, AssetLibrary& assets,
+                                  const TwinVariant& variant) {
   std::vector<DrawState> draws;
   draws.push_back(torus_draw(scene, frame));
+  draws.back().variant = variant;
   if (scene.light.marker) {
     draws.push_back(make_draw(kMarkerVert, kMarkerFrag, frame, frame.view_projection * light_marker_model(frame)));
     set_mesh(make_sphere(20, 20), draws.back());

@@ -13,8 +13,10 @@
 
 namespace sheen::cpu {
 
-// `frame` must outlive the draws (their uniforms point to it).
-// Error(ExitCode::input) for a shader without a twin.
-std::vector<DrawState> make_draws(const Scene& scene, const SceneFrame& frame, AssetLibrary& assets);
+// `frame` must outlive the draws (their uniforms point to it). The torus
+// draw's twins run as `variant` (the reference by default; the internal
+// programs have no variants). Error(ExitCode::input) for a shader without a twin.
+std::vector<DrawState> make_draws(const Scene& scene, const SceneFrame& frame, AssetLibrary& assets,
+                                  const TwinVariant& variant = {});
 
 }  // namespace sheen::cpu

@@ -137,6 +137,8 @@ int run_grade_batch(const BatchOptions& o, std::ostream& out) {
     s.options = o.base;
     s.options.dir = o.dirs[p];
     s.options.out = (root / names[p]).string();
+    // One cache for the whole batch: every submission's variants reuse it.
+    if (o.base.variant_cache.empty()) s.options.variant_cache = root / "variant-cache";
     s.report = new_grade_report(s.options);
     s.report.tasks.resize(kTaskCount);
     clear_grade_images(s.options);
@@ -191,13 +193,16 @@ int run_grade_merge(const std::vector<fs::path>& shard_dirs, const std::string& 
 std::string grades_csv(const nlohmann::json& grades) {
   std::string text = "dir,score";
   for (int t = 0; t < kTaskCount; ++t) text += fmt::format(",task{}", t);
-  for (int t = 0; t < kTaskCount; ++t) text += fmt::format(",status{}", t);
+  for (const char* column : {"status", "variant", "blame"})
+    for (int t = 0; t < kTaskCount; ++t) text += fmt::format(",{}{}", column, t);
   text += "\n";
   for (const auto& e : grades.at("submissions")) {
     const nlohmann::json& g = e.at("grade");
     text += csv_field(e.at("dir").get<std::string>()) + fmt::format(",{:.2f}", g.at("score").get<double>());
     for (const auto& t : g.at("tasks")) text += fmt::format(",{:.2f}", t.at("score").get<double>());
     for (const auto& t : g.at("tasks")) text += "," + t.at("status").get<std::string>();
+    for (const auto& t : g.at("tasks")) text += "," + csv_field(t.value("variant", std::string("none")));
+    for (const auto& t : g.at("tasks")) text += "," + csv_field(t.value("/blame/file"_json_pointer, std::string()));
     text += "\n";
   }
   return text;

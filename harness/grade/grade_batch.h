@@ -45,7 +45,9 @@ int run_grade_batch(const BatchOptions& options, std::ostream& out);
 int run_grade_merge(const std::vector<std::filesystem::path>& shard_dirs, const std::string& out_dir,
                     const std::string& csv, const std::string& json_file, std::ostream& out);
 
-// One row per entry of a grades.json: dir,score,task0..task9,status0..status9.
+// One row per entry of a grades.json: dir,score,task0..task9,status0..status9,
+// variant0..variant9 (the task's matched variant), blame0..blame9 (the blamed
+// file of a partial or failing task, "" otherwise).
 std::string grades_csv(const nlohmann::json& grades);
 
 }  // namespace sheen

@@ -94,20 +94,22 @@ std::string scene_pictures(const HtmlSources& src, int task, const std::string& 
 
 std::string scene_table(const TaskGrade& t) {
   std::string html = "<table><tr><th>scene</th><th>verdict</th><th>max error</th><th>failing px</th>"
-                     "<th>non-finite px</th><th>reason</th></tr>\n";
+                     "<th>non-finite px</th><th>variant</th><th>reason</th></tr>\n";
   for (const auto& s : t.scenes)
-    html += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                        scene_passes(s) ? "pass" : "fail", html_escape(s.scene), s.verdict, s.max_error, s.failing,
-                        s.nonfinite, html_escape(s.reason));
+    html += fmt::format(
+        "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        scene_passes(s) ? "pass" : "fail", html_escape(s.scene), s.verdict, s.max_error, s.failing, s.nonfinite,
+        html_escape(s.variant), html_escape(s.reason));
   return html + "</table>\n";
 }
 
 std::string task_section(const TaskGrade& t, const HtmlSources& src) {
   const std::string& file = fragment_file_names()[static_cast<std::size_t>(t.task)];
   std::string html = fmt::format(
-      "<section id=\"task{}\"><h2 class=\"{}\">Task {}: {} &mdash; {}, {:.1f} / 10</h2>\n<p>leniency: {}</p>\n",
+      "<section id=\"task{}\"><h2 class=\"{}\">Task {}: {} &mdash; {}, {:.1f} / 10</h2>\n"
+      "<p>leniency: {}; variant: {}</p>\n",
       t.task, t.status == TaskStatus::pass ? "pass" : "fail", t.task, file, task_status_name(t.status), t.score,
-      html_escape(t.leniency));
+      html_escape(t.leniency), html_escape(t.variant));
   if (!t.reason.empty()) html += "<p>" + html_escape(t.reason) + "</p>\n";
   if (t.blame) html += "<p>" + html_escape(blame_text(t)) + "</p>\n";
   if (!t.log.empty()) html += "<p>compiler log:</p><pre>" + html_escape(t.log) + "</pre>\n";

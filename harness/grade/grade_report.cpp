@@ -32,11 +32,11 @@ nlohmann::json grade_json(const GradeReport& report) {
           {"limits", {{"timeout_s", report.timeout_s}, {"memory_bytes", report.memory_bytes}}}};
 }
 
-std::string grade_table_header() { return "task  status         score  scenes  leniency"; }
+std::string grade_table_header() { return "task  status         score  scenes  leniency      variant"; }
 
 std::string grade_table_row(const TaskGrade& t) {
-  return fmt::format("{:>4}  {:<13} {:>6.1f}  {:>2}/{:<3}  {}", t.task, task_status_name(t.status), t.score,
-                     scenes_passing(t), t.scenes.size(), t.leniency);
+  return fmt::format("{:>4}  {:<13} {:>6.1f}  {:>2}/{:<3}  {:<12}  {}", t.task, task_status_name(t.status), t.score,
+                     scenes_passing(t), t.scenes.size(), t.leniency, t.variant);
 }
 
 std::string blame_text(const TaskGrade& t) {

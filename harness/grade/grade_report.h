@@ -26,7 +26,7 @@ double total_score(const GradeReport& report);  // sum of the task scores, 0..10
 nlohmann::json grade_json(const GradeReport& report);
 
 std::string grade_table_header();
-// "  2  partial     7.5   3/4  none"
+// "   2  partial          7.5   3/4   none          reference"
 std::string grade_table_row(const TaskGrade& task);
 // The reason of a task that did not pass, "" for a pass.
 std::string grade_detail(const TaskGrade& task);

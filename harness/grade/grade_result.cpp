@@ -1,5 +1,6 @@
 #include "grade/grade_result.h"
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -21,7 +22,7 @@ constexpr std::array<std::pair<TaskStatus, const char*>, 8> kStatusNames{{
 
 nlohmann::json scene_json(const SceneGrade& s) {
   nlohmann::json j = {{"scene", s.scene}, {"verdict", s.verdict}, {"max_error", s.max_error},
-                      {"failing", s.failing}, {"nonfinite", s.nonfinite}};
+                      {"failing", s.failing}, {"nonfinite", s.nonfinite}, {"variant", s.variant}};
   if (!s.reason.empty()) j["reason"] = s.reason;
   return j;
 }
@@ -34,7 +35,24 @@ SceneGrade scene_from_json(const nlohmann::json& j) {
   s.failing = j.at("failing").get<long long>();
   s.nonfinite = j.value("nonfinite", 0LL);
   s.reason = j.value("reason", std::string());
+  s.variant = j.value("variant", std::string("none"));
   return s;
+}
+
+// "reference" unless a passing scene needed a variant; "none" if none passed.
+std::string task_variant(const std::vector<SceneGrade>& scenes) {
+  std::vector<std::string> names;
+  bool any_pass = false;
+  for (const auto& s : scenes) {
+    if (!scene_passes(s)) continue;
+    any_pass = true;
+    if (s.variant != "reference" && std::find(names.begin(), names.end(), s.variant) == names.end())
+      names.push_back(s.variant);
+  }
+  if (!any_pass) return "none";
+  std::string joined;
+  for (const auto& n : names) joined += (joined.empty() ? "" : " + ") + n;
+  return joined.empty() ? "reference" : joined;
 }
 
 nlohmann::json blame_run_json(const BlameRun& r) {
@@ -85,6 +103,7 @@ void score_from_scenes(TaskGrade& grade) {
   if (total > 0 && passing == total) grade.status = TaskStatus::pass;
   else if (passing == 0) grade.status = TaskStatus::fail;
   else grade.status = TaskStatus::partial;
+  grade.variant = task_variant(grade.scenes);
 }
 
 TaskGrade failed_task(int task, TaskStatus status, std::string reason) {
@@ -100,7 +119,8 @@ nlohmann::json task_json(const TaskGrade& g) {
   for (const auto& s : g.scenes) scenes.push_back(scene_json(s));
   nlohmann::json j = {{"task", g.task},           {"status", task_status_name(g.status)},
                       {"score", g.score},         {"scenes", scenes},
-                      {"leniency", g.leniency},   {"reason", g.reason},
+                      {"leniency", g.leniency},   {"variant", g.variant},
+                      {"reason", g.reason},
                       {"log", g.log},             {"file", g.file},
                       {"line", nullptr},          {"driver", g.driver}};
   if (g.line) j["line"] = *g.line;
@@ -116,6 +136,7 @@ TaskGrade task_from_json(const nlohmann::json& j) {
     g.score = j.at("score").get<double>();
     for (const auto& s : j.at("scenes")) g.scenes.push_back(scene_from_json(s));
     g.leniency = j.at("leniency").get<std::string>();
+    g.variant = j.value("variant", std::string("none"));
     g.reason = j.at("reason").get<std::string>();
     g.log = j.at("log").get<std::string>();
     g.file = j.at("file").get<std::string>();

@@ -25,6 +25,10 @@ struct SceneGrade {
   long long failing = 0;        // pixels failing after tier 2
   long long nonfinite = 0;      // NaN/Inf pixels of the float render
   std::string reason;           // why it failed without a comparison; "" otherwise
+  // The accepted variant it matched (docs/grading.md, "Accepted variants"):
+  // "reference" when the committed golden passed, a variant's name, or
+  // "none" when nothing passed.
+  std::string variant = "none";
 };
 
 // One of blame's two extra gradings (docs/grading.md, "Blame").
@@ -48,6 +52,9 @@ struct TaskGrade {
   double score = 0.0;              // 0..10
   std::vector<SceneGrade> scenes;
   std::string leniency = "none";   // which rewrite compiled (docs/grading.md, "Leniency")
+  // "reference" when every passing scene passed its committed golden, else the
+  // variants the passing scenes matched (distinct, " + "); "none" if no scene passed.
+  std::string variant = "none";
   std::string reason;              // one line: why the status is what it is ("" for pass)
   std::string log;                 // the driver's original compile/link log, if any
   std::string file;                // the file the reason is about, if one
@@ -59,8 +66,8 @@ struct TaskGrade {
 bool scene_passes(const SceneGrade& scene);  // PASS or WARN
 std::size_t scenes_passing(const TaskGrade& grade);
 
-// Sets score and status from the scenes: 10 x passing / scenes; pass if all,
-// fail if none, partial otherwise. Only for tasks whose shaders ran.
+// Sets score, status and variant from the scenes: 10 x passing / scenes; pass
+// if all, fail if none, partial otherwise. Only for tasks whose shaders ran.
 void score_from_scenes(TaskGrade& grade);
 
 // A task that never rendered (missing file, compile error, timeout, crash).

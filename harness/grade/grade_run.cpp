@@ -25,7 +25,7 @@ std::vector<std::string> child_argv(const GradeOptions& o, int task, const fs::p
   std::vector<std::string> argv{o.self.string(), "grade-task", "--task", std::to_string(task),
                                 "--vert", vert.string(), "--frag", frag.string(),
                                 "--golden", o.roots.golden.string(), "--scenes-root", o.roots.scenes.string(),
-                                "--gpu", o.gpu};
+                                "--gpu", o.gpu, "--variant-cache", variant_cache_folder(o).string()};
   if (!save_dir.empty()) argv.insert(argv.end(), {"--save", save_dir.string()});
   if (o.strict) argv.push_back("--strict");
   for (const auto& s : scenes) argv.push_back(s.string());
@@ -116,6 +116,10 @@ fs::path grade_output_folder(const GradeOptions& o) {
 }
 
 fs::path grade_images_folder(const GradeOptions& o) { return grade_output_folder(o) / "images"; }
+
+fs::path variant_cache_folder(const GradeOptions& o) {
+  return o.variant_cache.empty() ? grade_output_folder(o) / "variant-cache" : o.variant_cache;
+}
 
 GradeReport new_grade_report(const GradeOptions& o) {
   GradeReport report;

@@ -21,6 +21,9 @@ struct GradeOptions {
   ChildLimits limits;
   GoldenRoots roots;
   std::string gpu = "surfaceless";
+  // --variant-cache: the variant goldens' folder (grade/variant_cache.h);
+  // "" means OUT/variant-cache (many submissions: ROOT/variant-cache, shared).
+  std::filesystem::path variant_cache;
   std::filesystem::path self = "/proc/self/exe";  // the sheen binary the children run
   // The reference shaders blame grades against (docs/grading.md, "Blame").
   std::filesystem::path reference = std::filesystem::path(SHEEN_SOURCE_DIR) / "glsl";
@@ -30,6 +33,8 @@ struct GradeOptions {
 std::filesystem::path grade_output_folder(const GradeOptions& options);
 // OUT/images: the children's pictures for the HTML report.
 std::filesystem::path grade_images_folder(const GradeOptions& options);
+// --variant-cache, or OUT/variant-cache.
+std::filesystem::path variant_cache_folder(const GradeOptions& options);
 
 // An empty report (no tasks yet) for options.dir.
 GradeReport new_grade_report(const GradeOptions& options);

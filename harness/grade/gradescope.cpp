@@ -7,7 +7,8 @@
 namespace sheen {
 
 std::string gradescope_output(const TaskGrade& t) {
-  std::string text = fmt::format("status: {}\nleniency: {}\n", task_status_name(t.status), t.leniency);
+  std::string text =
+      fmt::format("status: {}\nleniency: {}\nvariant: {}\n", task_status_name(t.status), t.leniency, t.variant);
   if (!t.reason.empty()) text += "reason: " + t.reason + "\n";
   if (t.blame) text += blame_text(t) + "\n";
   for (const auto& s : t.scenes) {

@@ -13,6 +13,13 @@
 namespace sheen {
 namespace {
 
+CpuRenderOptions with_threads(int threads) {
+  CpuRenderOptions options;
+  options.threads = threads;
+  return options;
+}
+
+
 Scene small_scene(const std::string& fragment_shader) {
   Scene scene;
   scene.width = 160;
@@ -99,9 +106,9 @@ TEST(CpuRender, OutputDoesNotDependOnTheThreadCount) {
   AssetLibrary assets;
   Scene scene = small_scene("09_combo.frag");
   scene.format = OutputFormat::exr;  // unquantised: any difference shows
-  const ImageF one = render_cpu(scene, assets, {1});
-  expect_identical(one, render_cpu(scene, assets, {2}));
-  expect_identical(one, render_cpu(scene, assets, {5}));
+  const ImageF one = render_cpu(scene, assets, with_threads(1));
+  expect_identical(one, render_cpu(scene, assets, with_threads(2)));
+  expect_identical(one, render_cpu(scene, assets, with_threads(5)));
 }
 
 TEST(CpuRender, SameSceneTwiceGivesTheSameBits) {
@@ -110,7 +117,7 @@ TEST(CpuRender, SameSceneTwiceGivesTheSameBits) {
   scene.format = OutputFormat::exr;
   const ImageF first = render_cpu(scene, assets);
   expect_identical(first, render_cpu(scene, assets));
-  EXPECT_EQ(content_hash(first), content_hash(render_cpu(scene, assets, {3})));
+  EXPECT_EQ(content_hash(first), content_hash(render_cpu(scene, assets, with_threads(3))));
 }
 
 TEST(CpuRender, EveryTaskShaderHasATwin) {
@@ -195,7 +202,7 @@ TEST(CpuEnvelope, UntexturedSceneHasAZeroEnvelope) {
 TEST(CpuEnvelope, TexturedSceneVariesOnlyWhereTexturesAre) {
   AssetLibrary assets;
   const Scene scene = small_scene("01_decal.frag");
-  const ImageF e = render_tolerance_envelope(scene, assets, {.threads = 2});
+  const ImageF e = render_tolerance_envelope(scene, assets, with_threads(2));
   int nonzero = 0;
   float top = 0.0f;
   for (float v : e.pixels) {
@@ -206,7 +213,7 @@ TEST(CpuEnvelope, TexturedSceneVariesOnlyWhereTexturesAre) {
   EXPECT_LT(nonzero, 160 * 120);
   EXPECT_LE(top, 1.0f);
   // Deterministic: the same envelope again, whatever the thread count.
-  EXPECT_EQ(render_tolerance_envelope(scene, assets, {.threads = 1}).pixels, e.pixels);
+  EXPECT_EQ(render_tolerance_envelope(scene, assets, with_threads(1)).pixels, e.pixels);
 }
 
 }  // namespace

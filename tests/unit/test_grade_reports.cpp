@@ -84,9 +84,16 @@ TEST(GradeReports, CsvRowsInOrderAndTheSameWhateverJobs) {
   const auto rows = lines(one);
   ASSERT_EQ(rows.size(), 4u) << one;
   EXPECT_TRUE(rows[0].starts_with("dir,score,task0,")) << rows[0];
+  EXPECT_NE(rows[0].find(",status9,variant0,"), std::string::npos) << rows[0];
+  EXPECT_TRUE(rows[0].ends_with(",blame8,blame9")) << rows[0];
   EXPECT_EQ(rows[1], dirs()[0] + ",30.00,10.00,10.00,10.00,0.00,0.00,0.00,0.00,0.00,0.00,0.00,"
                      "pass,pass,pass,missing-file,missing-file,missing-file,missing-file,missing-file,missing-file,"
-                     "missing-file");
+                     "missing-file,reference,reference,reference,none,none,none,none,none,none,none,,,,,,,,,,");
+  // c/plain: task 2 (no ambient) fails, blamed on its fragment shader.
+  EXPECT_NE(rows[3].find(",none,reference,none,"), std::string::npos) << rows[3];
+  EXPECT_TRUE(rows[3].ends_with(",,,02_diffuse.frag,,,,,,,")) << rows[3];
+  // b/sub's task 3 (the starter's red) searched the variants: one cache for the batch.
+  EXPECT_TRUE(fs::is_directory(work() / "jobs2/variant-cache/03_bump_diffuse_brick_light_behind"));
   EXPECT_TRUE(rows[2].starts_with(dirs()[1] + ",10.00,10.00,0.00,0.00,0.00,")) << rows[2];
   EXPECT_NE(rows[2].find(",pass,missing-file,compile-error,fail,"), std::string::npos) << rows[2];
   EXPECT_TRUE(rows[3].starts_with(dirs()[2] + ",10.00,")) << rows[3];
@@ -137,7 +144,7 @@ TEST(GradeReports, GradescopeJsonHasEveryTaskAndTheTotal) {
   const std::string out3 = doc["tests"][3]["output"];
   EXPECT_NE(out3.find("failing scene 03_"), std::string::npos) << out3;
   EXPECT_NE(out3.find("pixels failing"), std::string::npos) << out3;
-  EXPECT_NE(std::string(doc["tests"][0]["output"]).find("leniency: none"), std::string::npos);
+  EXPECT_NE(std::string(doc["tests"][0]["output"]).find("leniency: none\nvariant: reference\n"), std::string::npos);
 }
 
 TEST(GradeReports, HtmlEscapingAndBase64) {
@@ -175,6 +182,7 @@ TEST(GradeReports, HtmlReportOpensInHeadlessChromium) {
   EXPECT_EQ(html.find("url("), std::string::npos);
   EXPECT_LT(html.find("Task 2: 02_diffuse.frag"), html.find("Task 0: 00_red.frag"));  // failures first
   EXPECT_NE(html.find("<pre>"), std::string::npos);  // the compile log
+  EXPECT_NE(html.find("<p>leniency: none; variant: reference</p>"), std::string::npos);
   const std::string dom = chromium(work() / "browser_dom", "--virtual-time-budget=10000 --dump-dom", report);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-images=\"(\\d+)/(\\d+)\""))) << dom.substr(0, 400);

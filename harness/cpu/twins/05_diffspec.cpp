@@ -9,12 +9,12 @@ namespace {
 
 using namespace glsl;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures&) {
+vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures&) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
   vec3 L = safeNormalize(lightDirection);
-  vec3 H = safeNormalize(halfAngle);
+  vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   double diffuse = max(L.z, 0.0);
   double specular = blinn(L.z, H.z, shininess);
   return vec4(vec3(LMa) + vec3(LMd) * diffuse + vec3(LMs) * specular, 1.0);

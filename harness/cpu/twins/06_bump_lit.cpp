@@ -9,7 +9,7 @@ namespace {
 
 using namespace glsl;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const sampler2D normalMap{&t, kNormalMapUnit};
   const sampler2D decal{&t, kDecalUnit};
@@ -17,12 +17,17 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
 
   vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
   vec3 L = safeNormalize(lightDirection);
-  vec3 H = safeNormalize(halfAngle);
+  vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   vec3 D = vec3(texture2D(decal, normalMapTexCoord));
   double NdotL = dot(N, L);
   double diffuse = max(NdotL, 0.0);
   double specular = blinn(NdotL, dot(N, H), shininess);
-  return vec4((vec3(LMa) + vec3(LMd) * diffuse) * D + vec3(LMs) * specular, 1.0);
+  // The decal multiplies diffuse always, ambient and specular per variant;
+  // the reference's grouping is kept so that its bits do not change.
+  vec3 lit = variant.decal_modulates_ambient ? (vec3(LMa) + vec3(LMd) * diffuse) * D
+                                             : vec3(LMa) + vec3(LMd) * diffuse * D;
+  vec3 highlight = vec3(LMs) * specular * (variant.decal_modulates_specular ? D : vec3(1.0));
+  return vec4(lit + highlight, 1.0);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ namespace {
 
 using namespace glsl;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const sampler2D normalMap{&t, kNormalMapUnit};
   const samplerCube envmap{&t, kEnvmapUnit};
@@ -18,7 +18,7 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
 
   vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
   vec3 L = safeNormalize(lightDirection);
-  vec3 H = safeNormalize(halfAngle);
+  vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   double NdotL = dot(N, L);
   double diffuse = max(NdotL, 0.0);
   double specular = blinn(NdotL, dot(N, H), shininess);

@@ -2,6 +2,7 @@
 // The helper functions that glsl/*.vert and glsl/*.frag declare, written once
 // (every shader carries its own copy, with identical text).
 #include "cpu/twins/glsl.h"
+#include "cpu/twins/twin.h"
 
 namespace sheen::cpu::glsl {
 
@@ -15,6 +16,15 @@ inline vec3 safeNormalize(vec3 v) {
 // pow(0, 0). `shininess` is the uniform the GLSL reads.
 inline double blinn(double NdotL, double NdotH, double shininess) {
   return (NdotL > 0.0 && NdotH > 0.0) ? pow(NdotH, shininess) : 0.0;
+}
+
+// The unit half-angle vector in surface space (TwinVariant::half_angle):
+// choice B rebuilds it from the interpolated light and eye directions; the
+// others renormalise the interpolated halfAngle varying.
+inline vec3 fragmentHalfAngle(vec3 lightDirection, vec3 halfAngle, vec3 eyeDirection, const TwinVariant& variant) {
+  if (variant.half_angle == HalfAngleMode::per_fragment)
+    return safeNormalize(safeNormalize(lightDirection) + safeNormalize(eyeDirection));
+  return safeNormalize(halfAngle);
 }
 
 }  // namespace sheen::cpu::glsl

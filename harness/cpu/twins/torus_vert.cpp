@@ -10,7 +10,21 @@ using namespace glsl;
 
 const double PI = 3.14159265358979;
 
-void torus_vert(const glm::dvec3& attribute, const DrawUniforms& u, const TwinVariant&,
+// The decal's tiling (TwinVariant: factor signs and order).
+vec2 texcoord(const vec2& parametric, const TwinVariant& variant) {
+  const double s = variant.s_sign * 6.0 * parametric.x;
+  const double t = variant.t_sign * 2.0 * parametric.y;
+  return variant.swap_uv ? vec2(t, s) : vec2(s, t);
+}
+
+// Object space, before M: the sum of unit vectors (choices A and B; B
+// rebuilds it per fragment and ignores this) or the literal average.
+vec3 half_vector(const vec3& toLight, const vec3& toEye, const TwinVariant& variant) {
+  if (variant.half_angle == HalfAngleMode::unnormalised_average) return (toLight + toEye) / 2.0;
+  return safeNormalize(toLight) + safeNormalize(toEye);
+}
+
+void torus_vert(const glm::dvec3& attribute, const DrawUniforms& u, const TwinVariant& variant,
                 ShadedVertex& out) {
   const vec2 parametric = vec2(attribute);
   const vec3 lightPosition = u.frame->light_position;
@@ -29,18 +43,18 @@ void torus_vert(const glm::dvec3& attribute, const DrawUniforms& u, const TwinVa
   vec3 T = vec3(-std::sin(phi), std::cos(phi), 0.0);
   vec3 B = vec3(-std::sin(theta) * std::cos(phi), -std::sin(theta) * std::sin(phi), std::cos(theta));
 
-  v.c0 = -T;
-  v.c1 = B;
+  v.c0 = double(variant.tangent_x_sign) * -T;
+  v.c1 = double(variant.tangent_y_sign) * B;
   v.c2 = N;
   mat3 M = mat3(v.c0, v.c1, v.c2);  // surface -> object
 
-  v.normalMapTexCoord = vec2(-6.0 * parametric.x, 2.0 * parametric.y);
+  v.normalMapTexCoord = texcoord(parametric, variant);
 
   vec3 toLight = lightPosition - position;
   vec3 toEye = eyePosition - position;
   v.lightDirection = toLight * M;  // transpose(M) * v: object -> surface
   v.eyeDirection = toEye * M;
-  v.halfAngle = (safeNormalize(toLight) + safeNormalize(toEye)) * M;
+  v.halfAngle = half_vector(toLight, toEye, variant) * M;
 
   out.clip = u.mvp * vec4(position, 1.0);  // gl_ModelViewProjectionMatrix
   store_varyings(v, out.varyings.data());

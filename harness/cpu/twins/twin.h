@@ -18,9 +18,34 @@ inline constexpr int kDecalUnit = 1;
 inline constexpr int kHeightFieldUnit = 2;
 inline constexpr int kEnvmapUnit = 3;
 
-// Accepted variants of the reference behaviour (a later issue adds decal
-// orientation, per-fragment half angle, ...). Empty: the reference.
-struct TwinVariant {};
+// How the half-angle vector reaches the fragment (assignment, task 4).
+enum class HalfAngleMode {
+  per_vertex,            // choice A: n(toLight) + n(toEye) per vertex (the reference)
+  per_fragment,          // choice B: n(L) + n(E) from the interpolated directions
+  unnormalised_average,  // "the average of the light vector and view vector", literally
+};
+
+// The points the assignment leaves open (original-harness.md, last section;
+// docs/grading.md, "Accepted variants"). Every field's default is the
+// reference, so a default TwinVariant renders the committed goldens.
+//
+struct TwinVariant {
+  // normalMapTexCoord = (s_sign 6u, t_sign 2v), or (t_sign 2v, s_sign 6u)
+  // when swap_uv: the factor signs and order of the decal's tiling.
+  int s_sign = -1;
+  int t_sign = 1;
+  bool swap_uv = false;
+  // c0 = x_sign (-T), c1 = y_sign B: the normal map's x and y axes against
+  // the surface frame (the light and eye vectors follow M).
+  int tangent_x_sign = 1;
+  int tangent_y_sign = 1;
+  HalfAngleMode half_angle = HalfAngleMode::per_vertex;
+  // Task 6: which terms the decal colour multiplies (diffuse always).
+  bool decal_modulates_ambient = true;
+  bool decal_modulates_specular = false;
+
+  bool operator==(const TwinVariant&) const = default;
+};
 
 struct DrawUniforms {
   const SceneFrame* frame = nullptr;

@@ -1,0 +1,112 @@
+#include "grade/variant_cache.h"
+
+#include <fstream>
+#include <iterator>
+
+#include "cpu/cpu_renderer.h"
+#include "cpu/tolerance_envelope.h"
+#include "cpu/twins/variant_space.h"
+#include "golden/golden_hash.h"
+#include "golden/golden_sidecar.h"
+#include "golden/golden_store.h"
+#include "util/error.h"
+
+namespace sheen {
+namespace fs = std::filesystem;
+namespace {
+
+GoldenPaths cache_paths(const fs::path& dir, const VariantScene& s, const std::string& name) {
+  GoldenPaths p;
+  p.scene_file = s.file;
+  p.relative = s.scene.name + "/" + hash_hex(fnv1a64(name));
+  const fs::path base = dir / p.relative;
+  p.image = base.string() + (s.scene.format == OutputFormat::exr ? ".exr" : ".png");
+  p.sidecar = base.string() + ".json";
+  p.envelope = base.string() + ".envelope.png";
+  return p;
+}
+
+// The keys an entry must match to be reused.
+bool same_key(const nlohmann::json& stored, const nlohmann::json& fresh) {
+  for (const char* key : {"scene_hash", "assets_hash", "twin_version", "variant", "width", "height"})
+    if (!stored.contains(key) || stored[key] != fresh[key]) return false;
+  return true;
+}
+
+bool hash_matches(const nlohmann::json& sidecar, const char* key, const ImageF& image) {
+  return sidecar.contains(key) && sidecar[key] == hash_hex(content_hash(image));
+}
+
+}  // namespace
+
+VariantCache::VariantCache(fs::path dir, AssetLibrary& assets) : dir_(std::move(dir)), assets_(assets) {}
+
+const std::string& VariantCache::scene_assets_hash(const VariantScene& s) {
+  auto it = assets_hashes_.find(s.scene.name);
+  if (it == assets_hashes_.end()) it = assets_hashes_.emplace(s.scene.name, assets_hash(s.scene, assets_)).first;
+  return it->second;
+}
+
+bool VariantCache::load(const VariantScene& s, const std::string& name, bool need_envelope, Entry& e) {
+  if (dir_.empty()) return false;
+  try {
+    const StoredGolden g = read_golden(cache_paths(dir_, s, name));
+    if (!g.image || !g.sidecar_text) return false;
+    const nlohmann::json stored = nlohmann::json::parse(*g.sidecar_text, nullptr, false);
+    nlohmann::json fresh = make_sidecar(cache_paths(dir_, s, name), s.scene, *g.image, scene_assets_hash(s));
+    fresh["variant"] = name;
+    if (stored.is_discarded() || !same_key(stored, fresh) || !hash_matches(stored, "image_hash", *g.image))
+      return false;
+    const bool envelope_ok = g.envelope && hash_matches(stored, "envelope_hash", *g.envelope);
+    if (need_envelope && !envelope_ok) return false;
+    e.image = *g.image;
+    if (envelope_ok) e.envelope = *g.envelope;
+    ++disk_hits_;
+    return true;
+  } catch (const Error&) {
+    return false;  // unreadable: rendered again and rewritten
+  }
+}
+
+void VariantCache::store(const VariantScene& s, const std::string& name, const Entry& e) {
+  if (dir_.empty()) return;
+  const GoldenPaths paths = cache_paths(dir_, s, name);
+  const ImageF* envelope = e.envelope.empty() ? nullptr : &e.envelope;
+  nlohmann::json sidecar = make_sidecar(paths, s.scene, e.image, scene_assets_hash(s), envelope);
+  sidecar["variant"] = name;
+  write_golden(paths, e.image, sidecar_text(sidecar), envelope);
+}
+
+VariantCache::Entry& VariantCache::entry(const VariantScene& s, const cpu::TwinVariant& variant) {
+  const std::string name = cpu::variant_name(variant, s.task);
+  Entry& e = entries_[s.scene.name + "\n" + name];
+  if (e.image.empty() && !load(s, name, false, e)) {
+    CpuRenderOptions options;
+    options.variant = variant;
+    e.exact = render_cpu(s.scene, assets_, options);
+    e.image = stored_form(e.exact, s.scene.format);
+    ++renders_;
+    store(s, name, e);
+  }
+  return e;
+}
+
+const ImageF& VariantCache::image(const VariantScene& s, const cpu::TwinVariant& variant) {
+  return entry(s, variant).image;
+}
+
+const ImageF& VariantCache::envelope(const VariantScene& s, const cpu::TwinVariant& variant) {
+  Entry& e = entry(s, variant);
+  if (!e.envelope.empty()) return e.envelope;
+  const std::string name = cpu::variant_name(variant, s.task);
+  if (e.exact.empty() && load(s, name, true, e)) return e.envelope;
+  CpuRenderOptions options;
+  options.variant = variant;
+  if (e.exact.empty()) e.exact = render_cpu(s.scene, assets_, options);
+  e.envelope = stored_envelope(render_tolerance_envelope(s.scene, assets_, e.exact, options));
+  renders_ += 3;
+  store(s, name, e);
+  return e.envelope;
+}
+
+}  // namespace sheen

@@ -1,0 +1,60 @@
+#pragma once
+// Goldens of the accepted variants (docs/grading.md, "Accepted variants"),
+// rendered on demand by the CPU reference instead of committed: hundreds of
+// combinations per task would cost about 100 MB in golden/. Each is kept in
+// memory for the process and, when a folder is given, on disk as a golden
+// set (image, envelope, sidecar; golden_store.h), reused while its sidecar's
+// scene_hash, assets_hash, twin_version and variant match and its image and
+// envelope hashes hold:
+//   DIR/<scene name>/<fnv1a64 of the variant name>.png|.exr, .envelope.png, .json
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "assets/asset_library.h"
+#include "cpu/twins/twin.h"
+#include "image/image_buf.h"
+#include "scene/scene.h"
+
+namespace sheen {
+
+// One grading scene as the cache needs it.
+struct VariantScene {
+  std::filesystem::path file;  // the scene file (its bytes are hashed)
+  Scene scene;
+  int task = 0;
+};
+
+class VariantCache {
+ public:
+  // dir "": memory only.
+  VariantCache(std::filesystem::path dir, AssetLibrary& assets);
+
+  // The variant's picture in stored form (golden_store.h's stored_form).
+  const ImageF& image(const VariantScene& scene, const cpu::TwinVariant& variant);
+  // Its tolerance envelope in stored form (three more renders, once).
+  const ImageF& envelope(const VariantScene& scene, const cpu::TwinVariant& variant);
+
+  int renders() const { return renders_; }    // CPU renders made by this object
+  int disk_hits() const { return disk_hits_; }  // entries read back from dir
+
+ private:
+  struct Entry {
+    ImageF exact;     // the raw render (the envelope's V0), empty when read from disk
+    ImageF image;     // stored form
+    ImageF envelope;  // stored form, empty until asked for
+  };
+  Entry& entry(const VariantScene& scene, const cpu::TwinVariant& variant);
+  bool load(const VariantScene& scene, const std::string& name, bool need_envelope, Entry& e);
+  void store(const VariantScene& scene, const std::string& name, const Entry& e);
+  const std::string& scene_assets_hash(const VariantScene& scene);
+
+  std::filesystem::path dir_;
+  AssetLibrary& assets_;
+  std::map<std::string, Entry> entries_;              // scene name + '\n' + variant name
+  std::map<std::string, std::string> assets_hashes_;  // scene name -> assets_hash
+  int renders_ = 0;
+  int disk_hits_ = 0;
+};
+
+}  // namespace sheen

@@ -1,0 +1,98 @@
+#include "grade/variant_search.h"
+
+#include "cpu/twins/variant_space.h"
+
+namespace sheen {
+
+VariantSearch::VariantSearch(int task, VariantCache& cache) : task_(task), cache_(cache) {}
+
+std::optional<VariantMatch> VariantSearch::judge(const VariantScene& s, const ImageF& render,
+                                                 const cpu::TwinVariant& v) {
+  const ImageF& golden = cache_.image(s, v);
+  // A PASS without the envelope is the verdict with it too (the envelope
+  // only raises thresholds): its three renders are spent only when needed.
+  CompareResult r = compare_images(golden, render, s.scene.tolerances, 3);
+  if (r.verdict == Verdict::pass) return VariantMatch{v, cpu::variant_name(v, task_), r, &golden, nullptr};
+  const ImageF& envelope = cache_.envelope(s, v);
+  r = compare_images(golden, render, s.scene.tolerances, 3, 0, &envelope);
+  if (r.verdict == Verdict::fail) return std::nullopt;
+  return VariantMatch{v, cpu::variant_name(v, task_), r, &golden, &envelope};
+}
+
+bool VariantSearch::passes_plain(const VariantScene& s, const ImageF& render, const cpu::TwinVariant& v) {
+  return compare_images(cache_.image(s, v), render, s.scene.tolerances, 3).verdict == Verdict::pass;
+}
+
+double VariantSearch::rmse(const VariantScene& s, const ImageF& render, const cpu::TwinVariant& v) {
+  return compare_images(cache_.image(s, v), render, s.scene.tolerances, 3).rmse;
+}
+
+namespace {
+constexpr double kMinGain = 0.02;
+}  // namespace
+
+// One sweep over the task's axes; true if it stopped early on a PASS.
+bool VariantSearch::sweep(const VariantScene& s, const ImageF& render, cpu::TwinVariant& best, double& best_rmse) {
+  for (const cpu::VariantAxis axis : cpu::variant_axes(task_)) {
+    const int kept = cpu::axis_value(best, axis);
+    for (int value = 0; value < cpu::axis_value_count(axis); ++value) {
+      if (value == kept) continue;
+      cpu::TwinVariant candidate = best;
+      cpu::set_axis_value(candidate, axis, value);
+      // A value must lower the RMSE by kMinGain: choices the pictures
+      // barely tell apart (half-angle A or B) stay at the simpler one.
+      const double e = rmse(s, render, candidate);
+      if (e < best_rmse * (1.0 - kMinGain)) {
+        best_rmse = e;
+        best = candidate;
+      }
+    }
+    // Early out: a candidate that already PASSes needs no further axis.
+    if (cpu::axis_value(best, axis) != kept && passes_plain(s, render, best)) return true;
+  }
+  return false;
+}
+
+// Sweeps again while a sweep improves and finds no PASS (coupled axes: a
+// value that only helps once another axis has moved), at most kMaxSweeps.
+cpu::TwinVariant VariantSearch::descend(const VariantScene& s, const ImageF& render, cpu::TwinVariant best) {
+  constexpr int kMaxSweeps = 3;
+  ++descents_;
+  double best_rmse = rmse(s, render, best);
+  for (int k = 0; k < kMaxSweeps; ++k) {
+    const cpu::TwinVariant before = best;
+    if (sweep(s, render, best, best_rmse) || best == before) break;
+  }
+  prune(s, render, best, best_rmse);
+  return best;
+}
+
+// An axis moved early to make up for a later one (the half-angle for the
+// specular's modulation) goes back to the reference if that is no worse.
+void VariantSearch::prune(const VariantScene& s, const ImageF& render, cpu::TwinVariant& best, double& best_rmse) {
+  for (const cpu::VariantAxis axis : cpu::variant_axes(task_)) {
+    if (cpu::axis_value(best, axis) == 0) continue;
+    cpu::TwinVariant candidate = best;
+    cpu::set_axis_value(candidate, axis, 0);
+    const double e = rmse(s, render, candidate);
+    if (e <= best_rmse) {
+      best_rmse = e;
+      best = candidate;
+    }
+  }
+}
+
+std::optional<VariantMatch> VariantSearch::match(const VariantScene& s, const ImageF& render) {
+  if (cpu::variant_axes(task_).empty()) return std::nullopt;
+  const cpu::TwinVariant reference{};
+  if (guess_ && !(*guess_ == reference))
+    if (auto m = judge(s, render, *guess_)) return m;
+  if (failed_descent_) return std::nullopt;
+  guess_ = descend(s, render, guess_.value_or(reference));
+  std::optional<VariantMatch> m;
+  if (!(*guess_ == reference)) m = judge(s, render, *guess_);
+  failed_descent_ = !m;
+  return m;
+}
+
+}  // namespace sheen
