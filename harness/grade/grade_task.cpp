@@ -14,6 +14,7 @@
 #include "golden/golden_store.h"
 #include "image/image_io.h"
 #include "grade/leniency.h"
+#include "grade/variant_search.h"
 #include "scene/scene_file.h"
 
 namespace sheen {
@@ -24,7 +25,16 @@ struct TaskContext {
   const TaskInput& input;
   GlRenderer& renderer;
   ShaderPair shaders;
+  VariantSearch& variants;
   bool saved_a_pass = false;  // one passing scene's pictures are kept per task
+};
+
+// What a scene is judged against: the committed golden, or the variant
+// golden the student matched.
+struct Judged {
+  CompareResult result;
+  const ImageF* golden;
+  const ImageF* envelope;
 };
 
 long long count_nonfinite(const ImageF& image) {
@@ -84,7 +94,17 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     return s;
   }
   const ImageF* envelope = golden.envelope ? &*golden.envelope : nullptr;
-  const CompareResult r = compare_images(*golden.image, render, scene.tolerances, 3, 0, envelope);
+  Judged j{compare_images(*golden.image, render, scene.tolerances, 3, 0, envelope), &*golden.image, envelope};
+  s.variant = "reference";
+  if (j.result.verdict == Verdict::fail) {
+    s.variant = "none";
+    // Only a failing scene searches (docs/grading.md, "Accepted variants").
+    if (const auto m = ctx.variants.match({file, scene, ctx.input.task}, render)) {
+      s.variant = m->name;
+      j = {m->result, m->golden, m->envelope};
+    }
+  }
+  const CompareResult& r = j.result;
   s.verdict = verdict_name(r.verdict);
   s.max_error = r.max_error;
   s.failing = r.pixels_failing;
@@ -96,9 +116,10 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
   }
   if (s.nonfinite > 0) {
     s.verdict = verdict_name(Verdict::fail);
+    s.variant = "none";
     s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
   }
-  save_pictures(ctx, s, *golden.image, render, scene, envelope);
+  save_pictures(ctx, s, *j.golden, render, scene, j.envelope);
   return s;
 }
 
@@ -120,20 +141,17 @@ SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file, const std::o
 // (grade holds the original's error).
 std::optional<ImageF> choose_variant(TaskContext& ctx, const ShaderPair& original, TaskGrade& grade) {
   const Scene scene = load_scene(ctx.input.scenes.front());
-  std::optional<ShaderError> original_error;
-  for (const auto& variant : shader_variants(original, ctx.input.strict)) {
-    try {
-      ImageF image = ctx.renderer.render(scene, variant.shaders).image;
-      ctx.shaders = variant.shaders;
-      grade.leniency = variant.leniency;
-      if (original_error) grade.log = original_error->log();
-      return image;
-    } catch (const ShaderError& e) {
-      if (!original_error) original_error = e;
-    }
+  std::optional<ImageF> image;
+  const LeniencyOutcome outcome = first_accepted_variant(
+      original, ctx.input.strict, [&](const ShaderPair& shaders) { image = ctx.renderer.render(scene, shaders).image; });
+  if (!outcome.accepted) {
+    record_shader_error(grade, *outcome.original_error);
+    return std::nullopt;
   }
-  record_shader_error(grade, *original_error);
-  return std::nullopt;
+  ctx.shaders = outcome.accepted->shaders;
+  grade.leniency = outcome.accepted->leniency;
+  if (outcome.original_error) grade.log = outcome.original_error->log();
+  return image;
 }
 
 void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grade) {
@@ -187,7 +205,9 @@ TaskGrade grade_task(const TaskInput& input) {
   AssetLibrary assets;
   GlRenderer renderer(parse_gpu_selection(input.gpu), assets);
   grade.driver = driver_json(renderer.driver());
-  TaskContext ctx{input, renderer, original};
+  VariantCache cache(input.variant_cache, assets);
+  VariantSearch variants(input.task, cache);
+  TaskContext ctx{input, renderer, original, variants};
   std::optional<ImageF> first = choose_variant(ctx, original, grade);
   if (first) judge_scenes(ctx, std::move(first), grade);
   return grade;

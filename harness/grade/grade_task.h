@@ -2,7 +2,8 @@
 // One task graded in this process: what `sheen grade-task` (the child of
 // `sheen grade`) does. Renders torus.vert + the task's fragment shader over
 // the task's grading scenes, each compared with its golden under the scene's
-// tolerances, plus a float render of each for NaN/Inf (docs/grading.md).
+// tolerances (a failing one then with the task's accepted variants), plus a
+// float render of each for NaN/Inf (docs/grading.md).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct TaskInput {
   // of the first passing one, as SCENE.render.png and SCENE.mask.png (for
   // the HTML report); "" saves nothing.
   std::filesystem::path save_dir;
+  // Where variant goldens are cached (grade/variant_cache.h); "" keeps
+  // them in memory only.
+  std::filesystem::path variant_cache;
 };
 
 // Where grade_task saves a scene's pictures (kind "render" or "mask").
