@@ -1,5 +1,5 @@
-// sheen render SCENE... : render scenes to PNG or EXR, on the GPU (default)
-// or with the CPU reference.
+// sheen render SCENE... : render scenes to PNG or EXR, on the GPU (default),
+// with the CPU raster reference or with the exact (ray-traced) reference.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/render_job.h"
+#include "exact/exact_renderer.h"
 
 namespace sheen::cli {
 
@@ -21,8 +22,12 @@ void add_render_command(CLI::App& app, int& exit_code) {
   add_shader_options(*cmd, *options);
   add_scene_options(*cmd, *options);
   add_gpu_options(*cmd, *options);
-  cmd->add_option("--renderer", options->renderer, "gpu (EGL + OpenGL) or cpu (the reference)")
-      ->check(CLI::IsMember({"gpu", "cpu"}))
+  cmd->add_option("--renderer", options->renderer,
+                  "gpu (EGL + OpenGL), cpu (the raster reference) or exact (ray-traced torus)")
+      ->check(CLI::IsMember({"gpu", "cpu", "exact"}))
+      ->capture_default_str();
+  cmd->add_option("--samples", options->samples, "--renderer exact: N x N samples per pixel")
+      ->check(CLI::Range(1, kMaxExactSamplesPerAxis))
       ->capture_default_str();
   cmd->callback([options, &exit_code] { exit_code = run_render_job(*options, std::cout); });
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "cpu/cpu_renderer.h"
+#include "exact/exact_renderer.h"
 #include "golden/check_report.h"
 #include "image/image_io.h"
 #include "util/error.h"
@@ -135,24 +136,46 @@ int render_gpu(const RenderJobOptions& options, std::vector<Scene>& scenes, std:
   return 0;
 }
 
-int render_reference(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+// A CPU renderer (raster reference or exact): `render` gives the image, `meta`
+// the renderer's own sidecar keys.
+template <class Render>
+int render_on_cpu(const RenderJobOptions& options, std::vector<Scene>& scenes, const nlohmann::json& meta_keys,
+                  const std::string& label, Render&& render, std::ostream& out) {
   if (!options.vertex_file.empty() || !options.fragment_file.empty())
-    throw Error(ExitCode::usage, "--vert/--frag: the CPU reference renders only the shaders it has twins of");
+    throw Error(ExitCode::usage, "--vert/--frag: the CPU renderers render only the shaders they have twins of");
   AssetLibrary assets(asset_options(options));
   for (Scene& scene : scenes) {
     const fs::path file = output_path(options, scene, scenes.size());
     auto start = std::chrono::steady_clock::now();
-    ImageF image = render_cpu(scene, assets);
+    ImageF image = render(scene, assets);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    nlohmann::json meta = {{"sheen_version", SHEEN_VERSION},
-                           {"renderer", "cpu"},
-                           {"reference_version", kCpuReferenceVersion},
-                           {"scene", scene_json(scene, scene.vertex_shader, scene.fragment_shader)},
-                           {"timings_ms", {{"render", ms}}}};
+    nlohmann::json meta = {{"sheen_version", SHEEN_VERSION}};
+    meta.update(meta_keys);
+    meta["scene"] = scene_json(scene, scene.vertex_shader, scene.fragment_shader);
+    meta["timings_ms"] = {{"render", ms}};
     write_result(file, image, meta, out);
-    out << fmt::format("{} -> {}  (cpu reference {:.1f} ms)\n", scene.name, file.string(), ms);
+    out << fmt::format("{} -> {}  ({} {:.1f} ms)\n", scene.name, file.string(), label, ms);
   }
   return 0;
+}
+
+int render_reference(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+  const nlohmann::json keys = {{"renderer", "cpu"}, {"reference_version", kCpuReferenceVersion}};
+  auto render = [](const Scene& scene, AssetLibrary& assets) { return render_cpu(scene, assets); };
+  return render_on_cpu(options, scenes, keys, "cpu reference", render, out);
+}
+
+// The exact reference (docs/reference.md, "The exact renderer"): float RGBA,
+// quantised only when written as PNG.
+int render_exact_job(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+  ExactRenderOptions exact;
+  exact.samples_per_axis = options.samples;
+  const nlohmann::json keys = {{"renderer", "exact"},
+                               {"samples_per_axis", exact.samples_per_axis},
+                               {"samples_per_pixel", exact.samples_per_axis * exact.samples_per_axis},
+                               {"derivative_step_px", exact.derivative_step}};
+  auto render = [&](const Scene& scene, AssetLibrary& assets) { return render_exact(scene, assets, exact); };
+  return render_on_cpu(options, scenes, keys, fmt::format("exact {0}x{0}", exact.samples_per_axis), render, out);
 }
 
 }  // namespace
@@ -160,6 +183,7 @@ int render_reference(const RenderJobOptions& options, std::vector<Scene>& scenes
 int run_render_job(const RenderJobOptions& options, std::ostream& out) {
   std::vector<Scene> scenes = load_scenes(options);
   if (options.renderer == "cpu") return render_reference(options, scenes, out);
+  if (options.renderer == "exact") return render_exact_job(options, scenes, out);
   return render_gpu(options, scenes, out);
 }
 

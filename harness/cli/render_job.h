@@ -24,7 +24,8 @@ struct RenderJobOptions {
   std::vector<std::string> overrides;  // --set key.path=value
   std::string gpu = "surfaceless";
   std::string assets_dir;
-  std::string renderer = "gpu";
+  std::string renderer = "gpu";  // gpu, cpu (the raster reference) or exact
+  int samples = 4;                // --samples N: N x N per pixel for --renderer exact
   bool no_cache = false;  // --no-cache: no reuse of programs/textures, no resource skipping
 };
 
