@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "gl/egl_context.h"
+#include "gl/gl_framebuffer.h"
 #include "gl/gl_program.h"
 #include "gl/gl_textures.h"
+#include "gl/gl_timer.h"
 #include "gl/internal_shaders.h"
 #include "assets/mip_chain.h"
 #include "mesh/meshes.h"
@@ -149,12 +151,6 @@ void assign_sampler_units(const GlProgram& p) {
   }
 }
 
-struct Framebuffer {
-  GLuint fbo = 0, color = 0, depth = 0;
-  int width = 0, height = 0;
-  bool is_float = false;
-};
-
 }  // namespace
 
 GpuSelection parse_gpu_selection(const std::string& text) {
@@ -197,7 +193,8 @@ struct GlRenderer::Impl {
   std::map<const void*, std::string> content_keys;  // asset object -> its texture key
   std::map<std::pair<int, int>, MeshBuffers> grids;
   MeshBuffers sphere, cube;
-  Framebuffer framebuffer;
+  std::unique_ptr<GlFramebuffer> framebuffer;
+  std::unique_ptr<GlTimer> timer;
 
   Impl(const GpuSelection& gpu, AssetLibrary& a, GlRendererOptions o) : assets(a), options(o) {
     auto start = Clock::now();
@@ -211,6 +208,8 @@ struct GlRenderer::Impl {
         "position");
     sphere = upload_triangles(make_sphere(20, 20));
     cube = upload_triangles(make_backdrop_cube(10.0f));
+    framebuffer = std::make_unique<GlFramebuffer>();
+    timer = std::make_unique<GlTimer>();
   }
 
   ~Impl() {
@@ -219,7 +218,8 @@ struct GlRenderer::Impl {
     for (auto& [key, grid] : grids) delete_mesh(grid);
     delete_mesh(sphere);
     delete_mesh(cube);
-    delete_framebuffer();
+    framebuffer.reset();
+    timer.reset();
     backdrop_program.reset();
     marker_program.reset();
   }
@@ -228,14 +228,6 @@ struct GlRenderer::Impl {
     for (auto& [key, texture] : textures) glDeleteTextures(1, &texture);
     textures.clear();
     programs.clear();
-  }
-
-  void delete_framebuffer() {
-    if (!framebuffer.fbo) return;
-    glDeleteFramebuffers(1, &framebuffer.fbo);
-    glDeleteRenderbuffers(1, &framebuffer.color);
-    glDeleteRenderbuffers(1, &framebuffer.depth);
-    framebuffer = {};
   }
 
   const GlProgram& program_for(const ShaderPair& shaders, RenderStats& stats) {
@@ -318,33 +310,6 @@ struct GlRenderer::Impl {
     glActiveTexture(GL_TEXTURE0);
   }
 
-  void prepare_framebuffer(const Scene& scene) {
-    const bool is_float = scene.format == OutputFormat::exr;
-    if (framebuffer.fbo && framebuffer.width == scene.width && framebuffer.height == scene.height &&
-        framebuffer.is_float == is_float) {
-      glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.fbo);
-      return;
-    }
-    delete_framebuffer();
-    framebuffer = {0, 0, 0, scene.width, scene.height, is_float};
-    glGenFramebuffers(1, &framebuffer.fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.fbo);
-    glGenRenderbuffers(1, &framebuffer.color);
-    glBindRenderbuffer(GL_RENDERBUFFER, framebuffer.color);
-    glRenderbufferStorage(GL_RENDERBUFFER, is_float ? GL_RGBA32F : GL_RGBA8, scene.width, scene.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, framebuffer.color);
-    glGenRenderbuffers(1, &framebuffer.depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, framebuffer.depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, scene.width, scene.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, framebuffer.depth);
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-      delete_framebuffer();
-      throw Error(ExitCode::gl_error, fmt::format("{}: framebuffer {}x{} is incomplete (0x{:x})", scene.name,
-                                                  scene.width, scene.height, status));
-    }
-  }
-
   const MeshBuffers& grid(int steps_u, int steps_v) {
     auto key = std::make_pair(steps_u, steps_v);
     auto it = grids.find(key);
@@ -357,7 +322,12 @@ struct GlRenderer::Impl {
     glDisable(GL_DITHER);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    glDisable(GL_MULTISAMPLE);
+    // Multisample rasterisation only into a multisample FBO (GL 4.5
+    // compatibility spec, 14.3.1); the course drew without.
+    if (scene.msaa_samples > 1)
+      glEnable(GL_MULTISAMPLE);
+    else
+      glDisable(GL_MULTISAMPLE);
     glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // the course's GL 2.1 had none
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -409,7 +379,7 @@ struct GlRenderer::Impl {
     ImageF image(scene.width, scene.height, 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    if (framebuffer.is_float) {
+    if (framebuffer->is_float()) {
       glReadPixels(0, 0, scene.width, scene.height, GL_RGBA, GL_FLOAT, image.pixels.data());
     } else {
       Image8 bytes(scene.width, scene.height, 4);
@@ -436,16 +406,21 @@ struct GlRenderer::Impl {
     auto textures_start = Clock::now();
     bind_textures(scene, program, out.stats);
     out.stats.build_ms = ms_since(textures_start) - out.stats.upload_ms;
-    prepare_framebuffer(scene);
+    framebuffer->prepare(scene);
 
     auto start = Clock::now();
+    timer->begin();
     set_fixed_state(scene);
     draw_torus(scene, frame, program);
     if (scene.light.marker) draw_marker(scene, frame);
     if (scene.backdrop) draw_backdrop(scene, frame);
     glUseProgram(0);
+    framebuffer->resolve();
+    check_gl(scene, "resolving the multisample framebuffer");
+    timer->end();
     glFinish();
     out.stats.draw_ms = ms_since(start);
+    out.stats.gpu_ms = timer->elapsed_ms();
 
     start = Clock::now();
     out.image = read_back(scene);
@@ -466,5 +441,12 @@ GlRenderOutput GlRenderer::render(const Scene& scene, const ShaderPair& shaders)
 
 const DriverInfo& GlRenderer::driver() const { return impl_->context->driver(); }
 double GlRenderer::context_ms() const { return impl_->context_ms; }
+
+int GlRenderer::max_samples() const {
+  impl_->context->make_current();
+  GLint samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &samples);
+  return samples;
+}
 
 }  // namespace sheen

@@ -9,6 +9,7 @@
 // active uniforms need (docs/architecture.md, "Only what a scene needs").
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "assets/asset_library.h"
@@ -67,7 +68,9 @@ struct RenderStats {
   double compile_ms = 0;   // compile + link (0 when the program was cached)
   double build_ms = 0;     // building texture contents (procedural, files, normal maps, mips)
   double upload_ms = 0;    // glTexImage2D of the textures this frame
-  double draw_ms = 0;      // draw calls + glFinish
+  double draw_ms = 0;      // draw calls + MSAA resolve + glFinish
+  // GL_TIME_ELAPSED of the same (gl/gl_timer.h); empty without timer queries.
+  std::optional<double> gpu_ms;
   double readback_ms = 0;  // glReadPixels
   int textures_uploaded = 0;
   bool program_cached = false;
@@ -91,11 +94,14 @@ class GlRenderer {
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
 
-  // Float target (RGBA32F) for OutputFormat::exr scenes, RGBA8 otherwise.
+  // Float target (RGBA32F) for OutputFormat::exr scenes, RGBA8 otherwise;
+  // scene.msaa_samples > 1 draws into a multisample FBO resolved before
+  // readback (Error(gl_error) naming the scene above GL_MAX_SAMPLES).
   GlRenderOutput render(const Scene& scene, const ShaderPair& shaders);
 
   const DriverInfo& driver() const;
   double context_ms() const;  // time spent creating the context
+  int max_samples() const;    // GL_MAX_SAMPLES: the most image.msaa_samples allowed
 
  private:
   struct Impl;

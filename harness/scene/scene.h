@@ -65,6 +65,9 @@ struct Scene {
   double minor_radius = 0.5;  // torusInfo.y, r
   int steps_u = 80;           // grid steps in u (around the ring)
   int steps_v = 40;           // grid steps in v (around the tube); one strip per v step
+  // Multisample FBO samples on the GPU (1: none, as the course). The CPU
+  // raster reference ignores it; `sheen bench` sweeps it.
+  int msaa_samples = 1;
 
   Camera camera;
   glm::dmat3 object_to_world{1.0};  // upper 3x3 of the model matrix (a rotation)

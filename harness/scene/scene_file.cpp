@@ -170,9 +170,10 @@ void read_shaders(const Field& f, Scene& s) {
 }
 
 void read_image(const Field& f, Scene& s) {
-  f.expect_keys({"width", "height", "format"});
+  f.expect_keys({"width", "height", "format", "msaa_samples"});
   if (auto v = f.get("width")) s.width = v->integer(1, kMaxImageSize);
   if (auto v = f.get("height")) s.height = v->integer(1, kMaxImageSize);
+  if (auto v = f.get("msaa_samples")) s.msaa_samples = v->integer(1, 64);
   if (auto v = f.get("format")) {
     const std::string format = v->text();
     if (format == "png")
