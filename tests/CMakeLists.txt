@@ -18,6 +18,8 @@ gtest_discover_tests(sheen_tests DISCOVERY_TIMEOUT 60
 # the scene's "fragment" shader (else of the scene file's name) plus `check`.
 # Each test has its own --out folder, so `ctest -j2` shares no output file.
 file(GLOB_RECURSE SHEEN_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
+# scenes/stress/ has no goldens: `sheen stress` checks it (stress/suite below).
+list(FILTER SHEEN_SCENE_FILES EXCLUDE REGEX "/scenes/stress/")
 list(SORT SHEEN_SCENE_FILES)
 foreach(scene_file IN LISTS SHEEN_SCENE_FILES)
   file(RELATIVE_PATH scene_rel ${PROJECT_SOURCE_DIR}/scenes ${scene_file})
@@ -40,3 +42,18 @@ endforeach()
 # The stored goldens are what the CPU reference renders now (writes nothing).
 add_test(NAME golden/verify COMMAND $<TARGET_FILE:sheen> golden --verify)
 set_tests_properties(golden/verify PROPERTIES LABELS golden ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+
+# `sheen stress` over scenes/stress/ (docs/stress.md) as ONE test: one GL
+# context and one asset library for all scenes, and the suite is short, so
+# per-scene tests would spend more on start-up than -j2 wins back. Scenes of
+# open findings (docs/stress.md, "Findings": real instabilities not fixed yet)
+# are listed in SHEEN_STRESS_OPEN and left out until the fix lands.
+set(SHEEN_STRESS_OPEN "")
+file(GLOB SHEEN_STRESS_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/stress/*.json)
+list(SORT SHEEN_STRESS_SCENES)
+foreach(open_scene IN LISTS SHEEN_STRESS_OPEN)
+  list(REMOVE_ITEM SHEEN_STRESS_SCENES ${PROJECT_SOURCE_DIR}/scenes/stress/${open_scene}.json)
+endforeach()
+add_test(NAME stress/suite
+         COMMAND $<TARGET_FILE:sheen> stress ${SHEEN_STRESS_SCENES} --out ${CMAKE_CURRENT_BINARY_DIR}/stress-out)
+set_tests_properties(stress/suite PROPERTIES LABELS stress ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")

@@ -21,6 +21,18 @@ std::vector<fs::path> json_files_below(const fs::path& dir) {
   return files;
 }
 
+// scenes/stress/ holds `sheen stress`'s extreme scenes, which have no goldens
+// (docs/stress.md): the default walk of the scenes root leaves it out.
+std::vector<fs::path> default_scene_files(const fs::path& scenes_root) {
+  std::vector<fs::path> files = json_files_below(scenes_root);
+  const fs::path stress = normal_absolute(scenes_root / "stress");
+  std::erase_if(files, [&stress](const fs::path& f) {
+    const fs::path rel = normal_absolute(f).lexically_relative(stress);
+    return !rel.empty() && *rel.begin() != "..";
+  });
+  return files;
+}
+
 }  // namespace
 
 GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const GoldenRoots& roots) {
@@ -43,7 +55,7 @@ GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const 
 }
 
 std::vector<fs::path> collect_scene_files(const std::vector<std::string>& args, const fs::path& scenes_root) {
-  if (args.empty()) return json_files_below(scenes_root);
+  if (args.empty()) return default_scene_files(scenes_root);
   std::vector<fs::path> files;
   for (const auto& arg : args) {
     if (fs::is_directory(arg)) {
