@@ -5,8 +5,10 @@
 
 #include "cli/commands.h"
 #include "util/error.h"
+#include "util/malloc_policy.h"
 
 int main(int argc, char** argv) {
+  sheen::keep_freed_heap_for_reuse();
   CLI::App app{"sheen: render the course's GLSL shaders headless, check them against a CPU reference"};
   app.set_version_flag("--version", std::string("sheen ") + SHEEN_VERSION);
   app.require_subcommand(1);

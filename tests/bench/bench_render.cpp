@@ -11,6 +11,7 @@
 #include "cpu/cpu_renderer.h"
 #include "gl/gl_renderer.h"
 #include "scene/scene_file.h"
+#include "util/malloc_policy.h"
 
 namespace {
 
@@ -63,4 +64,12 @@ const int kRegistered = [] {
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN with sheen's heap policy, as the sheen binary has it.
+int main(int argc, char** argv) {
+  sheen::keep_freed_heap_for_reuse();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
