@@ -7,10 +7,7 @@
 namespace sheen::cpu {
 namespace {
 
-using Varyings = std::array<double, kMaxVaryings>;
-
-// Fragments 0, 1, 2 give every texture call's derivatives (quad_textures.h).
-constexpr unsigned kDerivativeFragments = 0x7;
+using Varyings = FragmentVaryings;
 
 // A quad as the primitive hands it over: which fragments are covered, their
 // depths, and the (up to three) vertices whose varyings are interpolated.
@@ -36,28 +33,6 @@ unsigned depth_test(const QuadInput& q, Framebuffer& fb) {
     if ((q.mask & (1u << k)) && q.depth[k] < fb.depth(q.x + (k & 1), q.y + (k >> 1))) passed |= 1u << k;
   }
   return passed;
-}
-
-// Runs the lockstep stages of quad_textures.h for the `needed` fragments
-// (needs_varyings); returns the number of texture calls per fragment. Each
-// call is resolved for them while a later call may need its result, and for
-// `shaded` ones only at the last.
-int run_texture_stages(const DrawState& draw, const std::array<Varyings, 4>& varyings, unsigned needed,
-                       unsigned shaded, QuadTextures& textures) {
-  int calls = -1;
-  for (int stage = 0; calls < 0 || stage < calls; ++stage) {
-    for (int k = 0; k < 4; ++k) {
-      if ((needed & (1u << k)) == 0) continue;
-      textures.begin(stage, k);
-      run_twin(draw, varyings[k], textures);
-      const int n = textures.end();
-      if (calls < 0) calls = n;
-      if (n != calls) fail_control_flow();
-    }
-    if (calls == 0) break;
-    textures.resolve(stage, stage + 1 < calls ? needed : shaded);
-  }
-  return calls;
 }
 
 // Which fragments need varyings (and twin runs): the derivative fragments
@@ -94,6 +69,24 @@ void shade(const QuadInput& q, unsigned passed, const DrawState& draw, Weights&&
 }
 
 }  // namespace
+
+int run_texture_stages(const DrawState& draw, const std::array<Varyings, 4>& varyings, unsigned needed,
+                       unsigned shaded, QuadTextures& textures) {
+  int calls = -1;
+  for (int stage = 0; calls < 0 || stage < calls; ++stage) {
+    for (int k = 0; k < 4; ++k) {
+      if ((needed & (1u << k)) == 0) continue;
+      textures.begin(stage, k);
+      run_twin(draw, varyings[k], textures);
+      const int n = textures.end();
+      if (calls < 0) calls = n;
+      if (n != calls) fail_control_flow();
+    }
+    if (calls == 0) break;
+    textures.resolve(stage, stage + 1 < calls ? needed : shaded);
+  }
+  return calls;
+}
 
 void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw, Framebuffer& fb,
                 QuadTextures& textures) {

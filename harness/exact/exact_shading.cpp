@@ -3,15 +3,15 @@
 #include <array>
 #include <stdexcept>
 
+#include "cpu/quad_shading.h"
+
 namespace sheen::exact {
 namespace {
 
-using Varyings = std::array<double, cpu::kMaxVaryings>;
+using Varyings = cpu::FragmentVaryings;
 
 // Fragment 3 of a quad feeds no derivative (coarse differences use 0, 1 and
-// 2, quad_textures.cpp), so only three fragments run.
-constexpr int kQuadFragments = 3;
-constexpr unsigned kDerivativeFragments = 0x7;
+// 2, quad_textures.cpp), so only fragments 0 to 2 run; 0 is the sample.
 constexpr unsigned kCentreFragment = 0x1;
 
 Varyings vertex_varyings(const cpu::DrawState& draw, const glm::dvec3& attribute) {
@@ -28,23 +28,11 @@ void check_calls(int calls, int expected) {
   if (calls != expected) throw std::logic_error("exact renderer: texture calls in non-uniform control flow");
 }
 
-// The lockstep stages of quad_textures.h (as cpu/quad_shading.cpp runs them,
-// which keeps its version private): every texture call is resolved for the
-// derivative fragments while a later call may depend on it, the last one only
-// for the centre; then the centre's colour.
-glm::dvec4 run_quad(const cpu::DrawState& draw, const std::array<Varyings, kQuadFragments>& v,
-                    cpu::QuadTextures& textures) {
-  int calls = -1;
-  for (int stage = 0; calls < 0 || stage < calls; ++stage) {
-    for (int k = 0; k < kQuadFragments; ++k) {
-      textures.begin(stage, k);
-      run_fragment(draw, v[k], textures);
-      if (calls < 0) calls = textures.end();
-      check_calls(textures.end(), calls);
-    }
-    if (calls == 0) break;
-    textures.resolve(stage, stage + 1 < calls ? kDerivativeFragments : kCentreFragment);
-  }
+// The lockstep stages (cpu/quad_shading.h): every texture call resolved for
+// the derivative fragments, the last one only for the centre; then the
+// centre's colour.
+glm::dvec4 run_quad(const cpu::DrawState& draw, const std::array<Varyings, 4>& v, cpu::QuadTextures& textures) {
+  const int calls = cpu::run_texture_stages(draw, v, cpu::kDerivativeFragments, kCentreFragment, textures);
   textures.begin(calls, 0);
   const glm::dvec4 color = run_fragment(draw, v[0], textures);
   check_calls(textures.end(), calls);
@@ -61,7 +49,7 @@ glm::dvec4 shade_hit(const ExactScene& scene, const SurfaceHit& hit, double x, d
     check_calls(textures.end(), 0);
     return color;
   }
-  const std::array<Varyings, kQuadFragments> v = {
+  const std::array<Varyings, 4> v = {
       vertex_varyings(draw, hit.attribute), vertex_varyings(draw, scene.helper_attribute(hit, x + step, y)),
       vertex_varyings(draw, scene.helper_attribute(hit, x, y + step))};
   textures.set_derivative_scale(1.0 / step);
