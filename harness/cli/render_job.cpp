@@ -22,7 +22,9 @@ void add_shader_options(CLI::App& cmd, RenderJobOptions& options) {
 }
 
 void add_scene_options(CLI::App& cmd, RenderJobOptions& options) {
-  cmd.add_option("--set", options.overrides, "Override a scene key: key.path=value (JSON value or string)");
+  // One value per --set, so `--set k=v SCENE` leaves SCENE a scene.
+  cmd.add_option("--set", options.overrides, "Override a scene key: key.path=value (JSON value or string); repeatable")
+      ->allow_extra_args(false);
   cmd.add_option("--assets", options.assets_dir, "Folder of the course's images (tga/...) for course asset names");
 }
 

@@ -28,6 +28,22 @@ TEST(CheckCli, PassesOnAFreshGoldenOfTheCpuReference) {
   EXPECT_FALSE(fs::exists(w.out() / "t/tiny"));  // no artefacts for a PASS
 }
 
+// `sheen render`'s --set takes one value per occurrence: a scene after it
+// stays a scene (it used to be read as one more override).
+TEST(RenderCli, SetBeforeASceneLeavesTheSceneAScene) {
+  Workspace w;
+  const fs::path scene = w.add_scene("tiny.json", tiny_scene());
+  const fs::path log = w.root() / "render.txt";
+  const std::string line = std::string(SHEEN_BINARY) + " render --set image.width=32 --set image.height=24 " +
+                           scene.string() + " -o " + (w.out() / "tiny.png").string() + " >" + log.string() + " 2>&1";
+  const int status = std::system(line.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << read_file(log);
+  const Image8 image = read_image8(w.out() / "tiny.png");
+  EXPECT_EQ(image.width, 32);
+  EXPECT_EQ(image.height, 24);
+}
+
 TEST(CheckCli, VisiblyDifferentGoldenFailsWithArtefacts) {
   Workspace w;
   const fs::path scene = w.add_scene("tiny.json", tiny_scene());
