@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "bench/text_file.h"
+#include "util/atomic_file.h"
 
 namespace sheen {
 

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "bench/gnuplot_script.h"
-#include "bench/text_file.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 

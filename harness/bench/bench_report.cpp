@@ -5,7 +5,7 @@
 #include "bench/bench_csv.h"
 #include "bench/bench_plots.h"
 #include "bench/bench_summary.h"
-#include "bench/text_file.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace sheen {

@@ -11,7 +11,7 @@
 #include "bench/bench_run.h"
 #include "bench/machine_info.h"
 #include "bench/suite_timing.h"
-#include "bench/text_file.h"
+#include "util/atomic_file.h"
 #include "cli/commands.h"
 #include "cli/render_job.h"
 #include "golden/golden_paths.h"

@@ -59,12 +59,7 @@ std::string check_detail(const SceneCheck& c) { return c.metrics ? c.metrics->su
 
 void write_json_file(const fs::path& file, const nlohmann::json& doc) {
   if (!file.parent_path().empty()) make_output_dir(file.parent_path());
-  write_file_atomic(file, [&](const fs::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << doc.dump(2) << "\n";
-    out.close();
-    if (!out) throw Error(ExitCode::output, file.string() + ": cannot write");
-  });
+  write_text_file(file, doc.dump(2) + "\n");
 }
 
 void write_check_images(const fs::path& dir, OutputFormat format, const ImageF& gpu, const ImageF* golden,

@@ -1,3 +1,4 @@
+#include "util/atomic_file.h"
 #include "grade/grade_batch.h"
 
 #include <algorithm>
@@ -65,7 +66,7 @@ void write_grades(const fs::path& out_dir, const std::string& csv, const std::st
                   const nlohmann::json& doc) {
   make_output_dir(out_dir);
   write_grade_json(json_file.empty() ? out_dir / "grades.json" : fs::path(json_file), doc);
-  write_grade_text(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(doc));
+  write_text_file(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(doc));
 }
 
 // Every task of every submission, submission-major, on `jobs` threads; each

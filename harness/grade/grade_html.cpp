@@ -1,3 +1,4 @@
+#include "util/atomic_file.h"
 #include "grade/grade_html.h"
 
 #include <algorithm>
@@ -155,7 +156,7 @@ std::string grade_html(const GradeReport& report, const HtmlSources& src) {
 }
 
 void write_grade_html(const fs::path& file, const GradeReport& report, const HtmlSources& sources) {
-  write_grade_text(file, grade_html(report, sources));
+  write_text_file(file, grade_html(report, sources));
 }
 
 }  // namespace sheen

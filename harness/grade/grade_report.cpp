@@ -53,15 +53,8 @@ std::string grade_detail(const TaskGrade& t) {
 }
 
 void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc) {
-  write_grade_text(file, json_text(doc, 2) + "\n");
+  write_text_file(file, json_text(doc, 2) + "\n");
 }
 
-void write_grade_text(const std::filesystem::path& file, const std::string& text) {
-  write_file_atomic(file, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw Error(ExitCode::output, file.string() + ": cannot write");
-  });
-}
 
 }  // namespace sheen

@@ -36,7 +36,5 @@ std::string blame_text(const TaskGrade& task);
 // Pretty JSON (invalid UTF-8 replaced) + newline through write_file_atomic;
 // Error(output) naming the file on failure.
 void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc);
-// Any text output (HTML, CSV) through write_file_atomic, same errors.
-void write_grade_text(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace sheen

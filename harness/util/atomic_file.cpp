@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -35,6 +36,15 @@ void write_file_atomic(const std::filesystem::path& target,
     fs::remove(tmp, ec);
     throw Error(ExitCode::output, target.string() + ": cannot write: " + ec.message());
   }
+}
+
+void write_text_file(const std::filesystem::path& target, const std::string& text) {
+  write_file_atomic(target, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw Error(ExitCode::output, target.string() + ": cannot write");
+  });
 }
 
 }  // namespace sheen
