@@ -11,6 +11,12 @@ namespace {
 
 fs::path normal_absolute(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
 
+// `p` relative to `root`, or empty if p is not below root.
+fs::path relative_below(const fs::path& p, const fs::path& root) {
+  const fs::path rel = normal_absolute(p).lexically_relative(normal_absolute(root));
+  return rel.empty() || *rel.begin() == ".." ? fs::path() : rel;
+}
+
 std::vector<fs::path> json_files_below(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw Error(ExitCode::input, dir.string() + ": no such scenes folder");
   std::vector<fs::path> files;
@@ -25,32 +31,35 @@ std::vector<fs::path> json_files_below(const fs::path& dir) {
 // (docs/stress.md): the default walk of the scenes root leaves it out.
 std::vector<fs::path> default_scene_files(const fs::path& scenes_root) {
   std::vector<fs::path> files = json_files_below(scenes_root);
-  const fs::path stress = normal_absolute(scenes_root / "stress");
-  std::erase_if(files, [&stress](const fs::path& f) {
-    const fs::path rel = normal_absolute(f).lexically_relative(stress);
-    return !rel.empty() && *rel.begin() != "..";
-  });
+  const fs::path stress = scenes_root / "stress";
+  std::erase_if(files, [&stress](const fs::path& f) { return !relative_below(f, stress).empty(); });
   return files;
 }
 
 }  // namespace
 
+GoldenPaths golden_files(const fs::path& root, const std::string& relative, OutputFormat format) {
+  GoldenPaths paths;
+  paths.relative = relative;
+  const fs::path base = root / relative;
+  paths.image = base;
+  paths.image += format == OutputFormat::exr ? ".exr" : ".png";
+  paths.sidecar = base;
+  paths.sidecar += ".json";
+  paths.envelope = base;
+  paths.envelope += ".envelope.png";
+  return paths;
+}
+
 GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const GoldenRoots& roots) {
-  const fs::path relative = normal_absolute(scene_file).lexically_relative(normal_absolute(roots.scenes));
-  if (relative.empty() || *relative.begin() == "..")
+  const fs::path relative = relative_below(scene_file, roots.scenes);
+  if (relative.empty())
     throw Error(ExitCode::input, scene_file.string() + ": not under the scenes root " + roots.scenes.string() +
                                      " (use --scenes-root)");
   fs::path stem = relative;
   stem.replace_extension();
-  GoldenPaths paths;
+  GoldenPaths paths = golden_files(roots.golden, stem.generic_string(), format);
   paths.scene_file = scene_file;
-  paths.relative = stem.generic_string();
-  paths.image = roots.golden / stem;
-  paths.image += format == OutputFormat::exr ? ".exr" : ".png";
-  paths.sidecar = roots.golden / stem;
-  paths.sidecar += ".json";
-  paths.envelope = roots.golden / stem;
-  paths.envelope += ".envelope.png";
   return paths;
 }
 

@@ -24,6 +24,10 @@ struct GoldenPaths {
   std::filesystem::path envelope;    // golden/tasks/02_diffuse.envelope.png (tolerance envelope)
 };
 
+// The files of a golden named `relative` ("tasks/02_diffuse") under `root`
+// (scene_file left empty): the naming both golden/ and grade's variant cache use.
+GoldenPaths golden_files(const std::filesystem::path& root, const std::string& relative, OutputFormat format);
+
 // Error(input) if scene_file is not under roots.scenes.
 GoldenPaths golden_paths(const std::filesystem::path& scene_file, OutputFormat format, const GoldenRoots& roots);
 

@@ -16,13 +16,8 @@ namespace fs = std::filesystem;
 namespace {
 
 GoldenPaths cache_paths(const fs::path& dir, const VariantScene& s, const std::string& name) {
-  GoldenPaths p;
+  GoldenPaths p = golden_files(dir, s.scene.name + "/" + hash_hex(fnv1a64(name)), s.scene.format);
   p.scene_file = s.file;
-  p.relative = s.scene.name + "/" + hash_hex(fnv1a64(name));
-  const fs::path base = dir / p.relative;
-  p.image = base.string() + (s.scene.format == OutputFormat::exr ? ".exr" : ".png");
-  p.sidecar = base.string() + ".json";
-  p.envelope = base.string() + ".envelope.png";
   return p;
 }
 
