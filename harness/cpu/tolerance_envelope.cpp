@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cpu/twins/twin_registry.h"
+
 namespace sheen {
 namespace {
 
@@ -44,6 +46,14 @@ ImageF dilate3x3(const ImageF& in) {
   return out;
 }
 
+// Whether any draw samples a texture: the backdrop's cube map, or the
+// torus's fragment twin (an unknown shader counts: render_cpu reports it).
+// The marker samples none. Without textures the models cannot differ.
+bool samples_textures(const Scene& scene) {
+  const cpu::FragmentTwin* twin = cpu::find_fragment_twin(scene.fragment_shader);
+  return scene.backdrop || twin == nullptr || twin->samplers != 0;
+}
+
 }  // namespace
 
 ImageF envelope_of(const ImageF& exact, const std::vector<ImageF>& variants) {
@@ -52,6 +62,8 @@ ImageF envelope_of(const ImageF& exact, const std::vector<ImageF>& variants) {
 
 ImageF render_tolerance_envelope(const Scene& scene, AssetLibrary& assets, const ImageF& exact,
                                  const CpuRenderOptions& options) {
+  // The variants would equal `exact`: a zero envelope, without three renders.
+  if (!samples_textures(scene)) return ImageF(exact.width, exact.height, 1, 0.0f);
   std::vector<ImageF> variants;
   for (const TextureModel model : kVariants) {
     CpuRenderOptions o = options;

@@ -6,7 +6,6 @@
 
 #include "cpu/cpu_renderer.h"
 #include "cpu/tolerance_envelope.h"
-#include "cpu/twins/twin_registry.h"
 #include "exact/exact_renderer.h"
 #include "scene/scene_file.h"
 #include "stress/nonfinite.h"
@@ -18,18 +17,6 @@ namespace {
 // supersampling would add an antialiasing difference that is no part of
 // the predicted tessellation error.
 constexpr int kExactSamplesPerAxis = 1;
-
-// A scene whose fragment twin reads no texture and that draws no backdrop
-// has a zero envelope: the texture models cannot differ (saves three renders).
-bool samples_textures(const Scene& scene) {
-  const cpu::FragmentTwin* twin = cpu::find_fragment_twin(scene.fragment_shader);
-  return scene.backdrop || twin == nullptr || twin->samplers != 0;
-}
-
-ImageF envelope_for(const Scene& scene, AssetLibrary& assets, const ImageF& raster) {
-  if (!samples_textures(scene)) return ImageF(raster.width, raster.height, 1, 0.0f);
-  return render_tolerance_envelope(scene, assets, raster, CpuRenderOptions{});
-}
 
 std::string render_exact_into(const Scene& scene, AssetLibrary& assets, StressImages& images) {
   try {
@@ -46,7 +33,7 @@ std::string render_exact_into(const Scene& scene, AssetLibrary& assets, StressIm
 void render_all(const Scene& scene, StressRenderers& r, SceneStress& s, std::string& exact_error) {
   s.images.gpu = r.gpu.render(scene, load_shader_pair(scene, r.glsl_dir)).image;
   s.images.raster = render_cpu(scene, r.assets);
-  s.images.envelope = envelope_for(scene, r.assets, *s.images.raster);
+  s.images.envelope = render_tolerance_envelope(scene, r.assets, *s.images.raster, CpuRenderOptions{});
   exact_error = render_exact_into(scene, r.assets, s.images);
 }
 
