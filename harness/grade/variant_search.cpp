@@ -19,12 +19,8 @@ std::optional<VariantMatch> VariantSearch::judge(const VariantScene& s, const Im
   return VariantMatch{v, cpu::variant_name(v, task_), r, &golden, &envelope};
 }
 
-bool VariantSearch::passes_plain(const VariantScene& s, const ImageF& render, const cpu::TwinVariant& v) {
-  return compare_images(cache_.image(s, v), render, s.scene.tolerances, 3).verdict == Verdict::pass;
-}
-
-double VariantSearch::rmse(const VariantScene& s, const ImageF& render, const cpu::TwinVariant& v) {
-  return compare_images(cache_.image(s, v), render, s.scene.tolerances, 3).rmse;
+CompareResult VariantSearch::plain(const VariantScene& s, const ImageF& render, const cpu::TwinVariant& v) {
+  return compare_images(cache_.image(s, v), render, s.scene.tolerances, 3);
 }
 
 namespace {
@@ -32,7 +28,8 @@ constexpr double kMinGain = 0.02;
 }  // namespace
 
 // One sweep over the task's axes; true if it stopped early on a PASS.
-bool VariantSearch::sweep(const VariantScene& s, const ImageF& render, cpu::TwinVariant& best, double& best_rmse) {
+bool VariantSearch::sweep(const VariantScene& s, const ImageF& render, cpu::TwinVariant& best,
+                          CompareResult& best_result) {
   for (const cpu::VariantAxis axis : cpu::variant_axes(task_)) {
     const int kept = cpu::axis_value(best, axis);
     for (int value = 0; value < cpu::axis_value_count(axis); ++value) {
@@ -41,14 +38,14 @@ bool VariantSearch::sweep(const VariantScene& s, const ImageF& render, cpu::Twin
       cpu::set_axis_value(candidate, axis, value);
       // A value must lower the RMSE by kMinGain: choices the pictures
       // barely tell apart (half-angle A or B) stay at the simpler one.
-      const double e = rmse(s, render, candidate);
-      if (e < best_rmse * (1.0 - kMinGain)) {
-        best_rmse = e;
+      CompareResult r = plain(s, render, candidate);
+      if (r.rmse < best_result.rmse * (1.0 - kMinGain)) {
+        best_result = std::move(r);
         best = candidate;
       }
     }
     // Early out: a candidate that already PASSes needs no further axis.
-    if (cpu::axis_value(best, axis) != kept && passes_plain(s, render, best)) return true;
+    if (cpu::axis_value(best, axis) != kept && best_result.verdict == Verdict::pass) return true;
   }
   return false;
 }
@@ -58,12 +55,12 @@ bool VariantSearch::sweep(const VariantScene& s, const ImageF& render, cpu::Twin
 cpu::TwinVariant VariantSearch::descend(const VariantScene& s, const ImageF& render, cpu::TwinVariant best) {
   constexpr int kMaxSweeps = 3;
   ++descents_;
-  double best_rmse = rmse(s, render, best);
+  CompareResult best_result = plain(s, render, best);
   for (int k = 0; k < kMaxSweeps; ++k) {
     const cpu::TwinVariant before = best;
-    if (sweep(s, render, best, best_rmse) || best == before) break;
+    if (sweep(s, render, best, best_result) || best == before) break;
   }
-  prune(s, render, best, best_rmse);
+  prune(s, render, best, best_result.rmse);
   return best;
 }
 
@@ -74,7 +71,7 @@ void VariantSearch::prune(const VariantScene& s, const ImageF& render, cpu::Twin
     if (cpu::axis_value(best, axis) == 0) continue;
     cpu::TwinVariant candidate = best;
     cpu::set_axis_value(candidate, axis, 0);
-    const double e = rmse(s, render, candidate);
+    const double e = plain(s, render, candidate).rmse;
     if (e <= best_rmse) {
       best_rmse = e;
       best = candidate;

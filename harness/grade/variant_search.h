@@ -43,9 +43,9 @@ class VariantSearch {
 
  private:
   std::optional<VariantMatch> judge(const VariantScene& scene, const ImageF& render, const cpu::TwinVariant& v);
-  bool passes_plain(const VariantScene& scene, const ImageF& render, const cpu::TwinVariant& v);
-  double rmse(const VariantScene& scene, const ImageF& render, const cpu::TwinVariant& v);
-  bool sweep(const VariantScene& scene, const ImageF& render, cpu::TwinVariant& best, double& best_rmse);
+  // compare_images against v's golden without envelope.
+  CompareResult plain(const VariantScene& scene, const ImageF& render, const cpu::TwinVariant& v);
+  bool sweep(const VariantScene& scene, const ImageF& render, cpu::TwinVariant& best, CompareResult& best_result);
   void prune(const VariantScene& scene, const ImageF& render, cpu::TwinVariant& best, double& best_rmse);
   cpu::TwinVariant descend(const VariantScene& scene, const ImageF& render, cpu::TwinVariant best);
 
