@@ -10,6 +10,29 @@ namespace sheen {
 namespace {
 
 bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// Forward past spaces / an identifier from i; back from `end` (exclusive).
+std::size_t skip_spaces(const std::string& t, std::size_t i) {
+  while (i < t.size() && is_space(t[i])) ++i;
+  return i;
+}
+std::size_t skip_ident(const std::string& t, std::size_t i) {
+  while (i < t.size() && is_ident_char(t[i])) ++i;
+  return i;
+}
+std::size_t skip_spaces_back(const std::string& t, std::size_t end) {
+  while (end > 0 && is_space(t[end - 1])) --end;
+  return end;
+}
+std::size_t skip_ident_back(const std::string& t, std::size_t end) {
+  while (end > 0 && is_ident_char(t[end - 1])) --end;
+  return end;
+}
+
+bool same_sources(const ShaderPair& a, const ShaderPair& b) {
+  return a.vertex.text == b.vertex.text && a.fragment.text == b.fragment.text;
+}
 
 // Comments replaced by spaces, newlines kept, so positions and line numbers
 // are those of the original.
@@ -74,7 +97,7 @@ ShaderPair versioned(ShaderPair pair, const std::string& version) {
 
 void add_unique(std::vector<ShaderVariant>& variants, const std::string& leniency, const ShaderPair& pair) {
   for (const auto& v : variants)
-    if (v.shaders.vertex.text == pair.vertex.text && v.shaders.fragment.text == pair.fragment.text) return;
+    if (same_sources(v.shaders, pair)) return;
   variants.push_back({leniency, pair});
 }
 
@@ -131,17 +154,6 @@ std::optional<Line> nth_line(const std::string& text, int line) {
   return Line{begin, end == std::string::npos ? text.size() : end};
 }
 
-bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
-
-std::size_t skip_spaces(const std::string& t, std::size_t i) {
-  while (i < t.size() && is_space(t[i])) ++i;
-  return i;
-}
-
-std::size_t skip_ident(const std::string& t, std::size_t i) {
-  while (i < t.size() && is_ident_char(t[i])) ++i;
-  return i;
-}
 
 // Where the expression starting at `from` ends: the ';' or the ',', ')',
 // ']' or '}' that is not nested inside it.
@@ -165,8 +177,7 @@ struct Wrap {
 // The right-hand side that starts after the '=' at `eq`.
 Wrap rhs_after(const std::string& t, std::size_t eq, const std::string& type) {
   const std::size_t begin = skip_spaces(t, eq + 1);
-  std::size_t end = expression_end(t, begin);
-  while (end > begin && is_space(t[end - 1])) --end;
+  const std::size_t end = std::max(begin, skip_spaces_back(t, expression_end(t, begin)));
   return {begin, end, type};
 }
 
@@ -201,7 +212,7 @@ void declaration_wraps(const std::string& t, const Line& line, const std::string
 std::size_t lvalue_start(const std::string& t, std::size_t end) {
   std::size_t i = end;
   while (true) {
-    while (i > 0 && is_space(t[i - 1])) --i;
+    i = skip_spaces_back(t, i);
     if (i > 0 && t[i - 1] == ']') {
       int depth = 0;
       while (i > 0) {
@@ -211,9 +222,8 @@ std::size_t lvalue_start(const std::string& t, std::size_t end) {
       }
       continue;
     }
-    while (i > 0 && is_ident_char(t[i - 1])) --i;
-    std::size_t j = i;
-    while (j > 0 && is_space(t[j - 1])) --j;
+    i = skip_ident_back(t, i);
+    const std::size_t j = skip_spaces_back(t, i);
     if (j == 0 || t[j - 1] != '.') return i;
     i = j - 1;
   }
@@ -241,10 +251,8 @@ std::optional<Wrap> assignment_wrap(const std::string& t, const Line& line, cons
   for (std::size_t i = line.begin; i < line.end; ++i) {
     if (!is_plain_assign(t, i)) continue;
     const std::size_t start = lvalue_start(t, i);
-    std::size_t before = start;
-    while (before > 0 && is_space(t[before - 1])) --before;
-    std::size_t word = before;
-    while (word > 0 && is_ident_char(t[word - 1])) --word;
+    const std::size_t before = skip_spaces_back(t, start);
+    const std::size_t word = skip_ident_back(t, before);
     const std::string previous = t.substr(word, before - word);
     const bool after_comma = before > 0 && t[before - 1] == ',';  // `vec2 a = x, b = y;`
     if (start == i || start < line.begin || after_comma || (!previous.empty() && previous != "else")) continue;
@@ -288,9 +296,6 @@ ShaderPair conversions_explicit(ShaderPair pair, const ShaderError& error) {
   return pair;
 }
 
-bool same_sources(const ShaderPair& a, const ShaderPair& b) {
-  return a.vertex.text == b.vertex.text && a.fragment.text == b.fragment.text;
-}
 
 }  // namespace
 
@@ -323,8 +328,7 @@ std::string copy_written_varyings(const std::string& fragment_source) {
       out += text[i++];
       continue;
     }
-    std::size_t j = i;
-    while (j < text.size() && is_ident_char(text[j])) ++j;
+    const std::size_t j = skip_ident(text, i);
     const std::string word = text.substr(i, j - i);
     const auto it = written.find(word);
     const bool member = i > 0 && text[i - 1] == '.';
