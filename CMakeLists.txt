@@ -21,6 +21,26 @@ find_package(Threads REQUIRED)
 # -Wno-restrict: GCC 12's false positive on "literal" + std::string (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
 
+# The CPU reference computes each quad's four fragments in vector lanes
+# (harness/cpu/lanes.h). Its pixels must not depend on the instruction set:
+# nothing may be fused into FMAs, so the lanes round each operation as the
+# scalar code does. AVX2 where the build machine has it (docs/reference.md,
+# "Performance"); otherwise the baseline SSE2 computes the same bits.
+add_compile_options(-ffp-contract=off)
+option(SHEEN_AVX2 "Build with -mavx2 if the build machine supports it" ON)
+if(SHEEN_AVX2)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -mavx2)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" SHEEN_HOST_HAS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(SHEEN_HOST_HAS_AVX2)
+    add_compile_options(-mavx2)
+  endif()
+endif()
+if(NOT SHEEN_HOST_HAS_AVX2)
+  add_compile_options(-Wno-psabi)  # 32-byte lane vectors passed without AVX: an ABI note, not a problem
+endif()
+
 add_subdirectory(harness)
 
 include(CTest)

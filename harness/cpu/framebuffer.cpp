@@ -21,6 +21,17 @@ float to_unorm8(double v) {
   return kUnorm8.value[static_cast<int>(v * 255.0 + 0.5)];  // floor: the value is positive
 }
 
+using LaneFloats = float __attribute__((vector_size(kLanes * sizeof(float))));
+
+// to_unorm8 lane by lane: k / 255 computed as the table computes it.
+LaneFloats to_unorm8(const Lanes& v) {
+  const LaneMask inside = (v > 0.0) & (v < 1.0);  // NaN: outside, 0
+  const LaneInts k = __builtin_convertvector(select(inside, v * 255.0 + 0.5, broadcast(0.0)), LaneInts);
+  const LaneFloats unorm = __builtin_convertvector(k, LaneFloats) / 255.0f;
+  const LaneFloats one = {1.0f, 1.0f, 1.0f, 1.0f};
+  return __builtin_convertvector(v >= 1.0, LaneInts) ? one : unorm;
+}
+
 }  // namespace
 
 Framebuffer::Framebuffer(int width, int height, OutputFormat format, const glm::dvec4& clear_color)
@@ -36,6 +47,16 @@ void Framebuffer::write_color(int x, int y, const glm::dvec4& color) {
     for (int k = 0; k < 4; ++k) p[k] = to_unorm8(color[k]);
   } else {
     for (int k = 0; k < 4; ++k) p[k] = static_cast<float>(color[k]);
+  }
+}
+
+void Framebuffer::write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba) {
+  std::array<LaneFloats, 4> c;
+  for (int i = 0; i < 4; ++i) c[i] = format_ == OutputFormat::png ? to_unorm8(rgba[i]) : __builtin_convertvector(rgba[i], LaneFloats);
+  for (int k = 0; k < kLanes; ++k) {
+    if ((fragments & (1u << k)) == 0) continue;
+    float* p = pixel(x + (k & 1), y + (k >> 1));
+    for (int i = 0; i < 4; ++i) p[i] = c[i][k];
   }
 }
 

@@ -8,11 +8,13 @@
 // in window order. Depth is double rather than 24-bit fixed point: the
 // scenes have no coplanar surfaces, so the extra precision can only remove
 // z-fighting, never change which surface is nearest by more than 2^-24.
+#include <array>
 #include <cstddef>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "cpu/lanes.h"
 #include "image/image_buf.h"
 #include "scene/scene.h"
 
@@ -29,6 +31,9 @@ class Framebuffer {
   // Window coordinates (x, y), y = 0 at the bottom.
   double& depth(int x, int y) { return depth_[static_cast<std::size_t>(y) * image_.width + x]; }
   void write_color(int x, int y, const glm::dvec4& color);
+  // The same for the fragments (bit k) of the 2x2 quad at even (x, y):
+  // fragment k's RGBA is lane k of rgba (lanes.h).
+  void write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba);
   glm::vec4 color(int x, int y) const;
 
   // The picture, row 0 = top; the framebuffer is left empty.

@@ -1,42 +1,57 @@
 #include "cpu/quad_textures.h"
 
 #include <stdexcept>
+#include <string>
 
+#include "cpu/quad_sampler.h"
 #include "cpu/texture_sampler.h"
 
 namespace sheen::cpu {
 namespace {
 
-[[noreturn]] void fail(const char* what) {
-  throw std::logic_error(std::string("CPU reference: ") + what);
-}
+[[noreturn]] void fail(const std::string& what) { throw std::logic_error("CPU reference: " + what); }
+
+// Lane k's coordinates as one vector.
+glm::dvec2 lane(const QuadCoord2& c, int k) { return {c[0][k], c[1][k]}; }
+glm::dvec3 lane(const QuadCoord3& c, int k) { return {c[0][k], c[1][k], c[2][k]}; }
+
+// Coarse derivatives, one per quad (rasterizer.h's fragment order).
+template <class Coord>
+auto ddx(const Coord& c, double scale) { return (lane(c, 1) - lane(c, 0)) * scale; }
+template <class Coord>
+auto ddy(const Coord& c, double scale) { return (lane(c, 2) - lane(c, 0)) * scale; }
 
 }  // namespace
 
-void QuadTextures::fail_call(const char* what) { fail(what); }
-
-void QuadTextures::resolve(int stage, unsigned fragments) {
-  Call& c = calls_[stage];
-  // Coarse derivatives, one per quad (rasterizer.h's fragment order).
-  const glm::dvec3 ddx = (c.coord[1] - c.coord[0]) * derivative_scale_;
-  const glm::dvec3 ddy = (c.coord[2] - c.coord[0]) * derivative_scale_;
-  if (c.cube) {
-    if (textures_->cube == nullptr) fail("cube map unit not bound");
-    for (int k = 0; k < 4; ++k) {
-      if (fragments & (1u << k)) c.result[k] = sample_cube(*textures_->cube, c.coord[k], ddx, ddy, model_);
-    }
-    return;
+void QuadTextures::end_quad() const {
+  if (made_ != calls_) {
+    fail("a twin made " + std::to_string(made_) + " texture calls, its FragmentTwin declares " +
+         std::to_string(calls_));
   }
-  const MipChain* mips = c.unit < 3 ? textures_->unit2d[c.unit] : nullptr;
+}
+
+unsigned QuadTextures::next_call_fragments() {
+  const int k = made_++;
+  if (k >= calls_) fail("a twin makes more texture calls than its FragmentTwin declares");
+  return k + 1 < calls_ ? (kDerivativeFragments | shaded_) : shaded_;
+}
+
+QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st) {
+  const unsigned fragments = next_call_fragments();
+  const MipChain* mips = unit >= 0 && unit < 3 ? textures_->unit2d[static_cast<std::size_t>(unit)] : nullptr;
   if (mips == nullptr) fail("2D texture unit not bound");
   // One level of detail serves the four fragments.
-  const glm::dvec2 dx = glm::dvec2(ddx);
-  const glm::dvec2 dy = glm::dvec2(ddy);
   const Image8& level0 = mips->levels[0];
-  const double lambda = filter_lambda({level0.width, level0.height}, dx, dy, model_);
-  for (int k = 0; k < 4; ++k) {
-    if (fragments & (1u << k)) c.result[k] = sample_mipmapped(*mips, Wrap::repeat, glm::dvec2(c.coord[k]), lambda, model_);
-  }
+  const double lambda = filter_lambda({level0.width, level0.height}, ddx(st, derivative_scale_),
+                                      ddy(st, derivative_scale_), model_);
+  return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_);
+}
+
+QuadColor QuadTextures::textureCube(int /*unit*/, const QuadCoord3& direction) {
+  const unsigned fragments = next_call_fragments();
+  if (textures_->cube == nullptr) fail("cube map unit not bound");  // the only cube unit
+  const glm::dvec3 dx = ddx(direction, derivative_scale_), dy = ddy(direction, derivative_scale_);
+  return sample_cube_quad(*textures_->cube, direction, dx, dy, fragments, model_);
 }
 
 }  // namespace sheen::cpu

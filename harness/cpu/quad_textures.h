@@ -1,23 +1,24 @@
 #pragma once
 // Texture calls of a 2x2 quad, executed the way a GPU executes them: the
-// four fragments run in lockstep, so when the quad reaches its k-th texture
-// call the coordinates of all four are known, and their coarse differences
-// give the derivatives for the level of detail (GL 4.5 compat 8.14.1, 15.2.3:
-// dFdx, dFdy "may be computed ... with one value per 2x2 quad").
+// fragment twin runs the four fragments in lockstep (cpu/lanes.h), so each
+// texture call receives the coordinates of all four at once, and their
+// coarse differences give the derivatives for the level of detail (GL 4.5
+// compat 8.14.1, 15.2.3: dFdx, dFdy "may be computed ... with one value per
+// 2x2 quad"). Dependent reads (task 8: the cube map lookup depends on the
+// normal map) see their fragments' own earlier results, helpers included.
 //
-// A twin is plain straight-line C++, so the lockstep is replayed in stages:
-// in stage s each fragment runs the twin once; calls before s return the
-// results resolved in earlier stages, call s records its coordinate, later
-// calls return zero. resolve(s) then samples call s for the fragments asked
-// for. Stage n (n = calls per fragment) only replays results. Dependent reads
-// (task 8: the cube map lookup depends on the normal map) therefore see the
-// right coordinates; twins make no texture call in non-uniform control flow,
-// which end() checks (same number and kinds of calls in every run).
+// Which fragments are sampled: every call before the twin's last samples
+// the derivative fragments 0, 1, 2 and the shaded ones (a later call's
+// derivatives may depend on its result); the last call samples only the
+// shaded ones. Lanes not sampled read zero; nothing reaches a pixel from
+// them. The twin declares its number of calls (FragmentTwin::texture_calls)
+// and end_quad checks it.
 #include <array>
 
 #include <glm/glm.hpp>
 
 #include "assets/texture_data.h"
+#include "cpu/lanes.h"
 #include "cpu/texture_model.h"
 
 namespace sheen::cpu {
@@ -28,10 +29,16 @@ struct BoundTextures {
   const CubeMips* cube = nullptr;            // 3 envmap
 };
 
+// RGBA of the four fragments; (s, t) and (x, y, z) coordinates likewise.
+using QuadColor = std::array<Lanes, 4>;
+using QuadCoord2 = std::array<Lanes, 2>;
+using QuadCoord3 = std::array<Lanes, 3>;
+
+// Fragments 0, 1, 2 give every texture call's derivatives.
+inline constexpr unsigned kDerivativeFragments = 0x7;
+
 class QuadTextures {
  public:
-  static constexpr int kMaxCalls = 8;
-
   explicit QuadTextures(TextureModel model = TextureModel::exact) : model_(model) {}
 
   void bind(const BoundTextures* textures) { textures_ = textures; }
@@ -40,53 +47,29 @@ class QuadTextures {
   // become derivatives per pixel.
   void set_derivative_scale(double per_pixel) { derivative_scale_ = per_pixel; }
 
-  // Starts one run of the twin for fragment k (0..3) in stage `stage`.
-  void begin(int stage, int fragment) {
-    stage_ = stage;
-    fragment_ = fragment;
-    count_ = 0;
+  // Before a twin's run on a quad: `shaded` (bit k: fragment k) reach the
+  // framebuffer; `calls` is the twin's texture call count.
+  void begin_quad(unsigned shaded, int calls) {
+    shaded_ = shaded;
+    calls_ = calls;
+    made_ = 0;
   }
-  // Ends it; returns how many texture calls it made.
-  int end() const { return count_; }
-  // Samples call `stage` for the fragments in `fragments` (bit k).
-  void resolve(int stage, unsigned fragments);
+  // After it: std::logic_error unless the twin made `calls` calls.
+  void end_quad() const;
 
-  glm::dvec4 texture2D(int unit, const glm::dvec2& st) { return call(unit, false, glm::dvec3(st, 0.0)); }
-  glm::dvec4 textureCube(int unit, const glm::dvec3& direction) { return call(unit, true, direction); }
+  QuadColor texture2D(int unit, const QuadCoord2& st);
+  QuadColor textureCube(int unit, const QuadCoord3& direction);
 
  private:
-  struct Call {
-    int unit = 0;
-    bool cube = false;
-    std::array<glm::dvec3, 4> coord{};
-    std::array<glm::dvec4, 4> result{};
-  };
-  // Inline (with begin, end): every twin run passes through here once per
-  // texture call, several runs per fragment.
-  glm::dvec4 call(int unit, bool cube, const glm::dvec3& coord) {
-    const int k = count_++;
-    if (k >= kMaxCalls) fail_call("a twin makes more texture calls than QuadTextures::kMaxCalls");
-    if (k > stage_) return glm::dvec4(0.0);
-    Call& c = calls_[k];
-    if (k == stage_) {
-      if (fragment_ == 0) {
-        c.unit = unit;
-        c.cube = cube;
-      }
-      c.coord[fragment_] = coord;
-    }
-    if (c.unit != unit || c.cube != cube) fail_call("texture call k differs between fragments of a quad");
-    return k == stage_ ? glm::dvec4(0.0) : c.result[fragment_];
-  }
-  [[noreturn]] static void fail_call(const char* what);
+  // The fragments the next call samples; counts the call.
+  unsigned next_call_fragments();
 
   TextureModel model_;
   double derivative_scale_ = 1.0;
   const BoundTextures* textures_ = nullptr;
-  std::array<Call, kMaxCalls> calls_{};
-  int stage_ = 0;
-  int fragment_ = 0;
-  int count_ = 0;
+  unsigned shaded_ = 0;
+  int calls_ = 0;
+  int made_ = 0;
 };
 
 }  // namespace sheen::cpu

@@ -1,17 +1,16 @@
 #include "exact/exact_shading.h"
 
 #include <array>
-#include <stdexcept>
 
 #include "cpu/quad_shading.h"
 
 namespace sheen::exact {
 namespace {
 
-using Varyings = cpu::FragmentVaryings;
+using Varyings = std::array<double, cpu::kMaxVaryings>;
 
 // Fragment 3 of a quad feeds no derivative (coarse differences use 0, 1 and
-// 2, quad_textures.cpp), so only fragments 0 to 2 run; 0 is the sample.
+// 2, quad_textures.h), so lane 3 repeats lane 0; lane 0 is the sample.
 constexpr unsigned kCentreFragment = 0x1;
 
 Varyings vertex_varyings(const cpu::DrawState& draw, const glm::dvec3& attribute) {
@@ -20,40 +19,26 @@ Varyings vertex_varyings(const cpu::DrawState& draw, const glm::dvec3& attribute
   return v.varyings;
 }
 
-glm::dvec4 run_fragment(const cpu::DrawState& draw, const Varyings& v, cpu::QuadTextures& textures) {
-  return draw.fragment->run(v.data(), draw.uniforms, draw.variant, textures);
-}
-
-void check_calls(int calls, int expected) {
-  if (calls != expected) throw std::logic_error("exact renderer: texture calls in non-uniform control flow");
-}
-
-// The lockstep stages (cpu/quad_shading.h): every texture call resolved for
-// the derivative fragments, the last one only for the centre; then the
-// centre's colour.
-glm::dvec4 run_quad(const cpu::DrawState& draw, const std::array<Varyings, 4>& v, cpu::QuadTextures& textures) {
-  const int calls = cpu::run_texture_stages(draw, v, cpu::kDerivativeFragments, kCentreFragment, textures);
-  textures.begin(calls, 0);
-  const glm::dvec4 color = run_fragment(draw, v[0], textures);
-  check_calls(textures.end(), calls);
-  return color;
+// The quad's fragments 0, 1, 2 (and 0 again as 3) as lanes.
+cpu::QuadVaryings quad_varyings(const Varyings& centre, const Varyings& right, const Varyings& up) {
+  cpu::QuadVaryings q;
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = cpu::Lanes{centre[i], right[i], up[i], centre[i]};
+  return q;
 }
 
 glm::dvec4 shade_hit(const ExactScene& scene, const SurfaceHit& hit, double x, double y, double step,
                      cpu::QuadTextures& textures) {
   const cpu::DrawState& draw = scene.draw(hit.surface);
-  textures.bind(&draw.textures);
-  if (draw.fragment->samplers == 0) {
-    textures.begin(0, 0);
-    const glm::dvec4 color = run_fragment(draw, vertex_varyings(draw, hit.attribute), textures);
-    check_calls(textures.end(), 0);
-    return color;
-  }
-  const std::array<Varyings, 4> v = {
-      vertex_varyings(draw, hit.attribute), vertex_varyings(draw, scene.helper_attribute(hit, x + step, y)),
-      vertex_varyings(draw, scene.helper_attribute(hit, x, y + step))};
+  const Varyings centre = vertex_varyings(draw, hit.attribute);
+  const bool samples = draw.fragment->samplers != 0;
+  // Without texture calls the helpers change nothing: lanes 1 and 2 repeat the centre.
+  const cpu::QuadVaryings v =
+      samples ? quad_varyings(centre, vertex_varyings(draw, scene.helper_attribute(hit, x + step, y)),
+                              vertex_varyings(draw, scene.helper_attribute(hit, x, y + step)))
+              : quad_varyings(centre, centre, centre);
   textures.set_derivative_scale(1.0 / step);
-  return run_quad(draw, v, textures);
+  const cpu::glsl_quad::vec4 c = cpu::run_fragment_twin(draw, v, kCentreFragment, textures);
+  return {c.x[0], c.y[0], c.z[0], c.w[0]};
 }
 
 double clamp_unit(double c) { return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0; }  // NaN -> 0

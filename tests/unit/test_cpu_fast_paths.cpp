@@ -3,13 +3,22 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "assets/cube_map_faces.h"
+#include "cpu/lanes.h"
+#include "cpu/quad_sampler.h"
 #include "cpu/rasterizer.h"
+#include "cpu/texture_model.h"
 #include "cpu/texture_sampler.h"
 
 namespace sheen::cpu {
@@ -107,6 +116,350 @@ TEST(CpuFastPaths, CubeLookupEqualsSelectCubeFaceBitForBit) {
     ASSERT_EQ(fast, general) << d.x << ", " << d.y << ", " << d.z;
     EXPECT_EQ(major_axis_face(d), select_cube_face(d).face);
   }
+}
+
+// --- the quad sampler (cpu/quad_sampler.h) against the scalar sampler, lane
+// by lane, bit for bit (-0 against +0 and NaN payloads included).
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::array<TextureModel, 4> kModels = {TextureModel::exact, TextureModel::filter_unorm8,
+                                                 TextureModel::lod_lower_bound, TextureModel::lod_upper_bound};
+
+// Channel c of lane k.
+glm::dvec4 lane_color(const QuadColor& color, int k) {
+  return {color[0][k], color[1][k], color[2][k], color[3][k]};
+}
+
+bool same_bits(const glm::dvec4& a, const glm::dvec4& b) {
+  for (int c = 0; c < 4; ++c) {
+    if (std::bit_cast<std::uint64_t>(a[c]) != std::bit_cast<std::uint64_t>(b[c])) return false;
+  }
+  return true;
+}
+
+bool has_nan(const glm::dvec4& v) { return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z) || std::isnan(v.w); }
+
+
+std::string show(double v) {
+  std::ostringstream out;
+  out << std::setprecision(17) << v << " [0x" << std::hex << std::bit_cast<std::uint64_t>(v) << "]";
+  return out.str();
+}
+std::string show(const glm::dvec4& v) {
+  return "(" + show(v.x) + ", " + show(v.y) + ", " + show(v.z) + ", " + show(v.w) + ")";
+}
+
+// A lane of a quad lookup: in the mask, the scalar result bit for bit (and
+// ==, where it has no NaN); outside it, +0 in every channel. Counts which.
+template <class Where>
+::testing::AssertionResult lane_matches(const glm::dvec4& got, const glm::dvec4& scalar, bool in_mask,
+                                        Where&& where, long& compared, long& zeros) {
+  if (!in_mask) {
+    ++zeros;
+    if (same_bits(got, glm::dvec4(0.0))) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << where() << " (outside the mask: want +0)";
+  }
+  ++compared;
+  if (!same_bits(got, scalar)) return ::testing::AssertionFailure() << where() << " scalar " << show(scalar);
+  if (!has_nan(scalar) && got != scalar) return ::testing::AssertionFailure() << where() << " (==)";
+  return ::testing::AssertionSuccess();
+}
+std::string show(const glm::dvec3& v) { return "(" + show(v.x) + ", " + show(v.y) + ", " + show(v.z) + ")"; }
+int model_index(TextureModel model) { return static_cast<int>(model); }
+std::string mask_name(unsigned lanes) {
+  std::ostringstream out;
+  out << "0x" << std::hex << lanes;
+  return out.str();
+}
+
+// Level 0 of width x height, each next level halved with floor (min 1), down to 1 x 1.
+MipChain noise_chain(int width, int height, int channels, std::mt19937& rng) {
+  MipChain chain;
+  for (;;) {
+    chain.levels.push_back(noise_image(width, height, channels, rng));
+    if (width == 1 && height == 1) break;
+    width = std::max(1, width / 2);
+    height = std::max(1, height / 2);
+  }
+  return chain;
+}
+
+// One coordinate pair of a lane: kinds 0..8 (random, texel centre, texel
+// edge, far tile, huge, NaN, infinity, a few exact values, either side of
+// the 2^52-texel limit).
+glm::dvec2 lane_coordinate(int kind, const MipChain& mips, std::mt19937& rng) {
+  std::uniform_real_distribution<double> coord(-7.0, 7.0);
+  std::uniform_int_distribution<int> pick(0, 1023);
+  const Image8& level = mips.levels[pick(rng) % mips.levels.size()];
+  const double w = level.width, h = level.height;
+  glm::dvec2 st{coord(rng), coord(rng)};
+  const int which = pick(rng) % 3;  // s, t or both
+  const auto apply = [&](double v, double sign) {
+    const double x = sign < 0 ? -v : v;
+    if (which != 1) st.s = x;
+    if (which != 0) st.t = x;
+  };
+  const double sign = pick(rng) % 2 ? 1.0 : -1.0;
+  switch (kind) {
+    case 0: break;
+    case 1: st = {(std::floor(st.s * w) + 0.5) / w, (std::floor(st.t * h) + 0.5) / h}; break;
+    case 2: st = {std::floor(st.s * w) / w, std::floor(st.t * h) / h}; break;
+    case 3: st *= 1000.0; break;
+    case 4: apply(1e17, sign); break;
+    case 5: apply(kNaN, sign); break;
+    case 6: apply(kInf, sign); break;
+    case 7: {
+      constexpr std::array<double, 6> exact = {0.0, -0.0, 1.0, 0.5, -1e-300, 1.0 - 0x1p-53};
+      st = {exact[pick(rng) % exact.size()], exact[pick(rng) % exact.size()]};
+      break;
+    }
+    default: {
+      // 13 * 3.4e14 < 2^52 < 13 * 3.5e14: inside for every level, or outside
+      // for the widest ones only.
+      apply(pick(rng) % 2 ? 3.4e14 : 3.5e14, sign);
+      break;
+    }
+  }
+  return st;
+}
+
+TEST(CpuFastPaths, MipmappedQuadEqualsScalarSampleBitForBit) {
+  std::mt19937 rng(2718);
+  std::uniform_real_distribution<double> fraction(0.0, 3.0);
+  constexpr int kQuads = 40, kKinds = 9;
+  const std::array<std::array<int, 2>, 2> sizes = {{{13, 6}, {7, 13}}};  // 4 levels each, q = 3
+  long compared = 0, zeros = 0, quads_tested = 0;
+  for (int channels = 1; channels <= 4; ++channels) {
+    for (const auto& size : sizes) {
+      const MipChain mips = noise_chain(size[0], size[1], channels, rng);
+      ASSERT_EQ(mips.levels.size(), 4u);
+      ASSERT_EQ(mips.levels.back().width, 1);
+      ASSERT_EQ(mips.levels.back().height, 1);
+      const double q = static_cast<double>(mips.levels.size() - 1);
+      for (Wrap wrap : {Wrap::repeat, Wrap::clamp_to_edge}) {
+        for (int n = 0; n < kQuads; ++n) {
+          // The first quads have one kind in all four lanes; later ones mix them.
+          std::array<int, 4> kinds;
+          for (int k = 0; k < 4; ++k) kinds[k] = n < kKinds ? n : static_cast<int>(rng() % kKinds);
+          QuadCoord2 st{};
+          for (int k = 0; k < 4; ++k) {
+            const glm::dvec2 c = lane_coordinate(kinds[k], mips, rng);
+            st[0][k] = c.s;
+            st[1][k] = c.t;
+          }
+          const std::vector<double> lambdas = {-2.5, -kInf, -0.0, 0.0, kNaN, 1e-300, 0.25, 1.5, 2.875,
+                                               std::nextafter(q, 0.0), 1.0, 2.0, q, q + 0.25, 100.0, kInf,
+                                               fraction(rng), fraction(rng)};
+          for (const double lambda : lambdas) {
+            for (const TextureModel model : kModels) {
+              std::array<glm::dvec4, 4> scalar;
+              for (int k = 0; k < 4; ++k) scalar[k] = sample_mipmapped(mips, wrap, {st[0][k], st[1][k]}, lambda, model);
+              for (unsigned lanes = 0; lanes < 16; ++lanes) {
+                const QuadColor quad = sample_mipmapped_quad(mips, wrap, st, lambda, lanes, model);
+                ++quads_tested;
+                for (int k = 0; k < 4; ++k) {
+                  const glm::dvec4 got = lane_color(quad, k);
+                  const auto where = [&] {  // streamed only when an assertion fails
+                    return "channels " + std::to_string(channels) + " level0 " +
+                                            std::to_string(size[0]) + "x" + std::to_string(size[1]) +
+                                            (wrap == Wrap::repeat ? " repeat" : " clamp_to_edge") + " model " +
+                                            std::to_string(model_index(model)) + " lanes " +
+                                            mask_name(lanes) + " lane " + std::to_string(k) + " st (" +
+                                            show(st[0][k]) + ", " + show(st[1][k]) + ") lambda " + show(lambda) +
+                                            " got " + show(got);
+                  };
+                  ASSERT_TRUE(lane_matches(got, scalar[k], (lanes & (1u << k)) != 0, where, compared, zeros));
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // 4 channel counts x 2 chains x 2 wraps x 40 quads x 18 lambdas x 4 models,
+  // each over the 16 masks: 32 lanes in them, 32 outside.
+  constexpr long kCases = 4L * 2 * 2 * kQuads * 18 * 4;
+  EXPECT_EQ(quads_tested, kCases * 16);
+  EXPECT_EQ(compared, kCases * 32);
+  EXPECT_EQ(zeros, kCases * 32);
+}
+
+CubeMips noise_cube_chain(int size, std::mt19937& rng) {
+  CubeMips cube;
+  for (MipChain& face : cube) face = noise_chain(size, size, 4, rng);
+  return cube;
+}
+
+// A direction whose major axis selects `face` (strictly: no tie).
+glm::dvec3 direction_on_face(int face, std::mt19937& rng) {
+  std::uniform_real_distribution<double> minor(-0.95, 0.95), major(1.0, 2.0);
+  glm::dvec3 d{minor(rng), minor(rng), minor(rng)};
+  const double m = major(rng);
+  d[face / 2] = face % 2 ? -m : m;
+  for (int i = 0; i < 3; ++i) {
+    if (i != face / 2) d[i] *= m;
+  }
+  return d;
+}
+
+// Ties between axes, signed zeros, the zero vector, NaN and infinite components.
+const std::vector<glm::dvec3>& special_directions() {
+  static const std::vector<glm::dvec3> directions = {
+      {1, 1, 0.5},       {-1, 1, 0.5},       {1, -1, -0.25},    {-1.5, -1.5, 1},   {0.3, 1, 1},
+      {0.3, -1, 1},      {-0.3, 1, -1},      {0.5, -2, -2},     {1, 1, 1},         {-1, -1, -1},
+      {-1, 1, -1},       {2, -2, 2},         {1, 0.5, 1},       {-1, 0.5, -1},     {-0.0, 0.0, 1},
+      {0.0, -0.0, -1},   {-0.0, 2, 0.0},     {-0.0, -2, -0.0},  {3, -0.0, -0.0},   {-3, 0.0, -0.0},
+      {0.0, 0.0, 0.0},   {-0.0, -0.0, -0.0}, {-0.0, 0.0, -0.0}, {kNaN, 1, 0},      {1, kNaN, 0.5},
+      {0.2, 0.1, kNaN},  {kNaN, kNaN, kNaN}, {kNaN, 0, 0},      {kInf, 1, 0},      {-kInf, 0.5, 0.5},
+      {0.5, kInf, -1},   {0, 0, -kInf},     {kInf, kInf, 0},   {1e-300, -1e-300, 1e-300}};
+  return directions;
+}
+
+// Derivatives of kind 0 zero, 1 small (magnification), 2 large (into the
+// chain), 3 very large (past its end), 4 one NaN component.
+glm::dvec3 derivative(int kind, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const glm::dvec3 r{unit(rng), unit(rng), unit(rng)};
+  switch (kind) {
+    case 0: return glm::dvec3(0.0);
+    case 1: return r * 1e-3;
+    case 2: return r * 0.3;
+    case 3: return r * 20.0;
+    default: {
+      glm::dvec3 d = r * 0.3;
+      d[static_cast<int>(rng() % 3)] = kNaN;
+      return d;
+    }
+  }
+}
+
+// Lane k of `quad` against sample_cube of its direction, for every mask; the
+// counts of lanes compared and of lanes outside the mask.
+void expect_cube_quad(const CubeMips& cube, const QuadCoord3& dir, const glm::dvec3& ddx, const glm::dvec3& ddy,
+                      TextureModel model, long& compared, long& zeros) {
+  std::array<glm::dvec3, 4> d;
+  std::array<glm::dvec4, 4> scalar;
+  for (int k = 0; k < 4; ++k) {
+    d[k] = {dir[0][k], dir[1][k], dir[2][k]};
+    scalar[k] = sample_cube(cube, d[k], ddx, ddy, model);
+  }
+  for (unsigned lanes = 0; lanes < 16; ++lanes) {
+    const QuadColor quad = sample_cube_quad(cube, dir, ddx, ddy, lanes, model);
+    for (int k = 0; k < 4; ++k) {
+      const glm::dvec4 got = lane_color(quad, k);
+      const auto where = [&] {  // streamed only when an assertion fails
+        return "model " + std::to_string(model_index(model)) + " lanes " + mask_name(lanes) + " lane " +
+               std::to_string(k) + " direction " + show(d[k]) + " ddx " + show(ddx) + " ddy " + show(ddy) +
+               " got " + show(got);
+      };
+      ASSERT_TRUE(lane_matches(got, scalar[k], (lanes & (1u << k)) != 0, where, compared, zeros));
+    }
+  }
+}
+
+QuadCoord3 to_quad(const std::array<glm::dvec3, 4>& d) {
+  QuadCoord3 q{};
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < 3; ++i) q[i][k] = d[k][i];
+  }
+  return q;
+}
+
+TEST(CpuFastPaths, CubeQuadEqualsScalarSampleBitForBit) {
+  std::mt19937 rng(1414);
+  const CubeMips cube = noise_cube_chain(16, rng);  // 16 x 16 down to 1 x 1: q = 4
+  ASSERT_EQ(cube[0].levels.size(), 5u);
+  std::uniform_real_distribution<double> component(-2.0, 2.0);
+  const std::vector<glm::dvec3>& specials = special_directions();
+  constexpr int kQuads = 120, kDerivativeKinds = 5;
+  long compared = 0, zeros = 0, four_faces = 0;
+  for (int n = 0; n < kQuads; ++n) {
+    std::array<glm::dvec3, 4> d;
+    switch (n % 4) {
+      case 0:  // random in [-2, 2]^3
+        for (glm::dvec3& v : d) v = {component(rng), component(rng), component(rng)};
+        break;
+      case 1: {  // four lanes on four different faces
+        std::array<int, 6> faces = {0, 1, 2, 3, 4, 5};
+        std::shuffle(faces.begin(), faces.end(), rng);
+        for (int k = 0; k < 4; ++k) d[k] = direction_on_face(faces[k], rng);
+        std::array<int, 4> got;
+        for (int k = 0; k < 4; ++k) got[k] = major_axis_face(d[k]);
+        std::sort(got.begin(), got.end());
+        if (std::adjacent_find(got.begin(), got.end()) == got.end()) ++four_faces;
+        break;
+      }
+      case 2:  // the special directions, in turn and then at random
+        for (int k = 0; k < 4; ++k) {
+          const std::size_t i = n < 4 * 9 ? (4 * (n / 4) + k) % specials.size() : rng() % specials.size();
+          d[k] = specials[i];
+        }
+        break;
+      default: {  // a quad of a surface: neighbouring directions, one lane sometimes special
+        const glm::dvec3 c{component(rng), component(rng), component(rng)};
+        const glm::dvec3 step{component(rng) * 0.05, component(rng) * 0.05, component(rng) * 0.05};
+        d = {c, c + step, c + glm::dvec3(step.y, step.z, step.x), c + step + glm::dvec3(step.y, step.z, step.x)};
+        if (n % 8 == 7) d[rng() % 4] = specials[rng() % specials.size()];
+        break;
+      }
+    }
+    const QuadCoord3 dir = to_quad(d);
+    for (int x = 0; x < kDerivativeKinds; ++x) {
+      for (int y = 0; y < kDerivativeKinds; ++y) {
+        const glm::dvec3 ddx = derivative(x, rng), ddy = derivative(y, rng);
+        for (const TextureModel model : kModels) {
+          expect_cube_quad(cube, dir, ddx, ddy, model, compared, zeros);
+          if (HasFatalFailure()) return;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(four_faces, kQuads / 4);
+  // 120 quads x 25 derivative pairs x 4 models, over the 16 masks: 32 lanes
+  // in them, 32 outside.
+  constexpr long kCases = 1L * kQuads * kDerivativeKinds * kDerivativeKinds * 4;
+  EXPECT_EQ(compared, kCases * 32);
+  EXPECT_EQ(zeros, kCases * 32);
+}
+
+// Minification that varies with the direction: random directions with large
+// derivatives give the four lanes different levels of detail (and some lanes
+// past the chain's end) within one quad.
+TEST(CpuFastPaths, CubeQuadWithPerLaneLevelsEqualsScalarSample) {
+  std::mt19937 rng(1732);
+  const CubeMips cube = noise_cube_chain(16, rng);
+  const double q = static_cast<double>(cube[0].levels.size() - 1);
+  std::uniform_real_distribution<double> component(-2.0, 2.0), large(-1.0, 1.0);
+  constexpr int kQuads = 400;
+  long compared = 0, zeros = 0, varied = 0, past_end = 0, blended = 0;
+  for (int n = 0; n < kQuads; ++n) {
+    std::array<glm::dvec3, 4> d;
+    for (glm::dvec3& v : d) v = {component(rng), component(rng), component(rng)};
+    const glm::dvec3 ddx{large(rng), large(rng), large(rng)}, ddy{large(rng) * 0.2, large(rng) * 0.2, large(rng) * 0.2};
+    for (const TextureModel model : kModels) {
+      // Each lane's level of detail as sample_cube finds it (texture_sampler.h).
+      std::array<int, 4> level;
+      for (int k = 0; k < 4; ++k) {
+        const int face = major_axis_face(d[k]);
+        const FaceAxes a = face_axes(face, d[k]);
+        const double lambda = filter_lambda({16.0, 16.0}, face_coord_derivative(a, face_axes(face, ddx)),
+                                            face_coord_derivative(a, face_axes(face, ddy)), model);
+        level[k] = lambda >= q ? static_cast<int>(q) + 1 : static_cast<int>(std::floor(lambda));
+        if (lambda >= q) ++past_end;
+        if (lambda > 0.0 && lambda < q && lambda != std::floor(lambda)) ++blended;
+      }
+      if (*std::min_element(level.begin(), level.end()) != *std::max_element(level.begin(), level.end())) ++varied;
+      expect_cube_quad(cube, to_quad(d), ddx, ddy, model, compared, zeros);
+      if (HasFatalFailure()) return;
+    }
+  }
+  EXPECT_GT(varied, kQuads * 4 / 2);  // most quads mix levels (1441 of 1600 with this seed)
+  EXPECT_GT(past_end, 0);
+  EXPECT_GT(blended, kQuads * 4);
+  EXPECT_EQ(compared, 1L * kQuads * 4 * 32);
+  EXPECT_EQ(zeros, 1L * kQuads * 4 * 32);
 }
 
 // --- for_each_quad against testing every quad of the rectangle.

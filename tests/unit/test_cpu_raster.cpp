@@ -192,12 +192,12 @@ void eye_attribute_vert(const glm::dvec3& a, const DrawUniforms& u, const TwinVa
   out.clip = u.mvp * glm::dvec4(a, 1.0);
   out.varyings[0] = a.x;  // the quad's u coordinate is its eye-space x
 }
-glm::dvec4 varying_frag(const double* v, const DrawUniforms&, const TwinVariant&, QuadTextures&) {
-  return {v[0], 0.0, 0.0, 1.0};
+glsl_quad::vec4 varying_frag(const QuadVaryings& v, const DrawUniforms&, const TwinVariant&, QuadTextures&) {
+  return {v[0], broadcast(0.0), broadcast(0.0), broadcast(1.0)};
 }
 const VertexTwin kClipVert = {"clip.vert", clip_attribute_vert, 0};
 const VertexTwin kEyeVert = {"eye.vert", eye_attribute_vert, 1};
-const FragmentTwin kVaryingFrag = {"varying.frag", varying_frag, 0};
+const FragmentTwin kVaryingFrag = {"varying.frag", varying_frag, 0, 0};
 
 Framebuffer render(DrawState& draw, int width, int height) {
   PrimitiveList primitives;

@@ -5,9 +5,9 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms&, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms&, const TwinVariant&, QuadTextures& t) {
   const sampler2D decal{&t, kDecalUnit};
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
@@ -16,6 +16,6 @@ vec4 frag_main(const double* varyings, const DrawUniforms&, const TwinVariant&, 
 
 }  // namespace
 
-const FragmentTwin kDecal01 = {"01_decal.frag", frag_main, unit_bit(kDecalUnit)};
+const FragmentTwin kDecal01 = {"01_decal.frag", frag_main, unit_bit(kDecalUnit), 1};
 
 }  // namespace sheen::cpu

@@ -7,19 +7,19 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures&) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures&) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
   vec3 L = safeNormalize(lightDirection);
-  double diffuse = max(L.z, 0.0);
+  real diffuse = max(L.z, 0.0);
   return vec4(vec3(LMa) + vec3(LMd) * diffuse, 1.0);
 }
 
 }  // namespace
 
-const FragmentTwin kDiffuse02 = {"02_diffuse.frag", frag_main, 0};
+const FragmentTwin kDiffuse02 = {"02_diffuse.frag", frag_main, 0, 0};
 
 }  // namespace sheen::cpu

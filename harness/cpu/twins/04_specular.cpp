@@ -7,20 +7,20 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures&) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures&) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
   vec3 L = safeNormalize(lightDirection);
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
-  double specular = blinn(L.z, H.z, shininess);
+  real specular = blinn(L.z, H.z, shininess);
   return vec4(vec3(LMs) * specular, 1.0);
 }
 
 }  // namespace
 
-const FragmentTwin kSpecular04 = {"04_specular.frag", frag_main, 0};
+const FragmentTwin kSpecular04 = {"04_specular.frag", frag_main, 0, 0};
 
 }  // namespace sheen::cpu

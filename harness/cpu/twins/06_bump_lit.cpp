@@ -7,9 +7,9 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const sampler2D normalMap{&t, kNormalMapUnit};
   const sampler2D decal{&t, kDecalUnit};
@@ -19,9 +19,9 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
   vec3 L = safeNormalize(lightDirection);
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   vec3 D = vec3(texture2D(decal, normalMapTexCoord));
-  double NdotL = dot(N, L);
-  double diffuse = max(NdotL, 0.0);
-  double specular = blinn(NdotL, dot(N, H), shininess);
+  real NdotL = dot(N, L);
+  real diffuse = max(NdotL, 0.0);
+  real specular = blinn(NdotL, dot(N, H), shininess);
   // The decal multiplies diffuse always, ambient and specular per variant;
   // the reference's grouping is kept so that its bits do not change.
   vec3 lit = variant.decal_modulates_ambient ? (vec3(LMa) + vec3(LMd) * diffuse) * D
@@ -33,6 +33,6 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
 }  // namespace
 
 const FragmentTwin kBumpLit06 = {"06_bump_lit.frag", frag_main,
-                                 unit_bit(kNormalMapUnit) | unit_bit(kDecalUnit)};
+                                 unit_bit(kNormalMapUnit) | unit_bit(kDecalUnit), 2};
 
 }  // namespace sheen::cpu

@@ -5,9 +5,9 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
   const samplerCube envmap{&t, kEnvmapUnit};
   const mat3 objectToWorld = u.frame->object_to_world;
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
@@ -21,6 +21,6 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
 
 }  // namespace
 
-const FragmentTwin kReflection07 = {"07_reflection.frag", frag_main, unit_bit(kEnvmapUnit)};
+const FragmentTwin kReflection07 = {"07_reflection.frag", frag_main, unit_bit(kEnvmapUnit), 1};
 
 }  // namespace sheen::cpu

@@ -6,9 +6,9 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
   const samplerCube envmap{&t, kEnvmapUnit};
   const sampler2D normalMap{&t, kNormalMapUnit};
   const mat3 objectToWorld = u.frame->object_to_world;
@@ -23,6 +23,6 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
 }  // namespace
 
 const FragmentTwin kBumpReflection08 = {"08_bump_reflection.frag", frag_main,
-                                        unit_bit(kEnvmapUnit) | unit_bit(kNormalMapUnit)};
+                                        unit_bit(kEnvmapUnit) | unit_bit(kNormalMapUnit), 2};
 
 }  // namespace sheen::cpu

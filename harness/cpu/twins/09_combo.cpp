@@ -7,9 +7,9 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
+using namespace glsl_quad;
 
-vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const sampler2D normalMap{&t, kNormalMapUnit};
   const samplerCube envmap{&t, kEnvmapUnit};
@@ -19,9 +19,9 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
   vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
   vec3 L = safeNormalize(lightDirection);
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
-  double NdotL = dot(N, L);
-  double diffuse = max(NdotL, 0.0);
-  double specular = blinn(NdotL, dot(N, H), shininess);
+  real NdotL = dot(N, L);
+  real diffuse = max(NdotL, 0.0);
+  real specular = blinn(NdotL, dot(N, H), shininess);
   vec3 R = reflect(-eyeDirection, N);
   vec3 world = objectToWorld * (mat3(c0, c1, c2) * R);
   vec3 reflection = vec3(textureCube(envmap, world));
@@ -31,6 +31,6 @@ vec4 frag_main(const double* varyings, const DrawUniforms& u, const TwinVariant&
 }  // namespace
 
 const FragmentTwin kCombo09 = {"09_combo.frag", frag_main,
-                               unit_bit(kNormalMapUnit) | unit_bit(kEnvmapUnit)};
+                               unit_bit(kNormalMapUnit) | unit_bit(kEnvmapUnit), 2};
 
 }  // namespace sheen::cpu

@@ -4,10 +4,9 @@
 namespace sheen::cpu {
 namespace {
 
-using namespace glsl;
-
 void backdrop_vert(const glm::dvec3& attribute, const DrawUniforms& u, const TwinVariant&,
                    ShadedVertex& out) {
+  using namespace glsl;
   const vec3 position = attribute;
   const mat4 viewProjection = u.mvp;
 
@@ -16,7 +15,9 @@ void backdrop_vert(const glm::dvec3& attribute, const DrawUniforms& u, const Twi
   for (int i = 0; i < 3; ++i) out.varyings[i] = direction[i];
 }
 
-vec4 backdrop_frag(const double* varyings, const DrawUniforms&, const TwinVariant&, QuadTextures& t) {
+glsl_quad::vec4 backdrop_frag(const QuadVaryings& varyings, const DrawUniforms&, const TwinVariant&,
+                              QuadTextures& t) {
+  using namespace glsl_quad;
   const samplerCube envmap{&t, kEnvmapUnit};
   const vec3 direction = vec3(varyings[0], varyings[1], varyings[2]);
 
@@ -26,6 +27,6 @@ vec4 backdrop_frag(const double* varyings, const DrawUniforms&, const TwinVarian
 }  // namespace
 
 const VertexTwin kBackdropVert = {"backdrop.vert (internal)", backdrop_vert, 3};
-const FragmentTwin kBackdropFrag = {"backdrop.frag (internal)", backdrop_frag, unit_bit(kEnvmapUnit)};
+const FragmentTwin kBackdropFrag = {"backdrop.frag (internal)", backdrop_frag, unit_bit(kEnvmapUnit), 1};
 
 }  // namespace sheen::cpu

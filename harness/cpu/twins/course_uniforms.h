@@ -2,13 +2,13 @@
 // The student shaders' uniforms by their GLSL names (original-harness.md,
 // "Shader interface"), so a twin binds them in one line:
 //   const auto [LMa, LMd, LMs, shininess] = lighting(u);
-#include "cpu/twins/glsl.h"
+#include "cpu/twins/glsl_quad.h"
 #include "cpu/twins/twin.h"
 
 namespace sheen::cpu {
 
 struct Lighting {
-  glsl::vec4 LMa, LMd, LMs;
+  glsl_quad::vec4 LMa, LMd, LMs;  // the same in every fragment
   double shininess;
 };
 

@@ -1,13 +1,13 @@
 #pragma once
-// GLSL 1.10 built-ins over GLM in double, so that a twin reads line by line
-// like its shader (GLSL 1.10 spec, chapter 8). GLM's operators already have
+// GLSL 1.10 built-ins over GLM in double for the vertex twins, so that a
+// twin reads line by line like its shader (GLSL 1.10 spec, chapter 8; the
+// fragment twins' quad types are glsl_quad.h). GLM's operators already have
 // GLSL's meaning: vec * mat is transpose(mat) * vec, mat3(a, b, c) takes
 // columns, vec3(vec4) drops w.
 #include <cmath>
 
 #include <glm/glm.hpp>
 
-#include "cpu/quad_textures.h"
 
 namespace sheen::cpu::glsl {
 
@@ -25,20 +25,5 @@ using glm::reflect;  // I - 2 dot(N, I) N (8.4)
 inline double max(double x, double y) { return x < y ? y : x; }
 inline double pow(double x, double y) { return std::pow(x, y); }
 inline double inversesqrt(double x) { return 1.0 / std::sqrt(x); }
-
-struct sampler2D {
-  QuadTextures* textures;
-  int unit;
-};
-struct samplerCube {
-  QuadTextures* textures;
-  int unit;
-};
-
-// 8.7: texture lookups with implicit derivatives (quad_textures.h).
-inline vec4 texture2D(const sampler2D& s, const vec2& coord) { return s.textures->texture2D(s.unit, coord); }
-inline vec4 textureCube(const samplerCube& s, const vec3& coord) {
-  return s.textures->textureCube(s.unit, coord);
-}
 
 }  // namespace sheen::cpu::glsl

@@ -1,7 +1,9 @@
 #pragma once
 // The helper functions that glsl/*.vert and glsl/*.frag declare, written once
-// (every shader carries its own copy, with identical text).
+// (every shader carries its own copy, with identical text): per vertex in
+// glsl::, per quad of fragments in glsl_quad:: (the same expressions).
 #include "cpu/twins/glsl.h"
+#include "cpu/twins/glsl_quad.h"
 #include "cpu/twins/twin.h"
 
 namespace sheen::cpu::glsl {
@@ -12,10 +14,24 @@ inline vec3 safeNormalize(vec3 v) {
   return len2 > 1.0e-30 ? v * inversesqrt(len2) : vec3(0.0);
 }
 
+}  // namespace sheen::cpu::glsl
+
+namespace sheen::cpu::glsl_quad {
+
+inline vec3 safeNormalize(vec3 v) {
+  real len2 = dot(v, v);
+  return choose(len2 > 1.0e-30, v * inversesqrt(len2), vec3(0.0));
+}
+
 // pow(NdotH, shininess) where the light reaches the surface, else 0; never
 // pow(0, 0). `shininess` is the uniform the GLSL reads.
-inline double blinn(double NdotL, double NdotH, double shininess) {
-  return (NdotL > 0.0 && NdotH > 0.0) ? pow(NdotH, shininess) : 0.0;
+inline real blinn(real NdotL, real NdotH, double shininess) {
+  const LaneMask lit = (NdotL > 0.0) & (NdotH > 0.0);
+  real specular = broadcast(0.0);
+  for (int k = 0; k < kLanes; ++k) {  // pow only where it is used: the costliest call
+    if (lit[k]) specular[k] = std::pow(NdotH[k], shininess);
+  }
+  return specular;
 }
 
 // The unit half-angle vector in surface space (TwinVariant::half_angle):
@@ -27,4 +43,4 @@ inline vec3 fragmentHalfAngle(vec3 lightDirection, vec3 halfAngle, vec3 eyeDirec
   return safeNormalize(halfAngle);
 }
 
-}  // namespace sheen::cpu::glsl
+}  // namespace sheen::cpu::glsl_quad

@@ -1,13 +1,18 @@
 #pragma once
 // The interface between the CPU pipeline and the C++ twins of the GLSL
 // programs. A vertex twin maps one attribute value to gl_Position and the
-// flattened varyings; a fragment twin maps the interpolated varyings to
-// gl_FragColor. Both read their uniforms from DrawUniforms (computed once
+// flattened varyings; a fragment twin maps the interpolated varyings of a
+// 2x2 quad's four fragments to their gl_FragColor, all four in lockstep
+// (glsl_quad.h). Both read their uniforms from DrawUniforms (computed once
 // by make_scene_frame) and take a TwinVariant.
+#include <array>
+
 #include <glm/glm.hpp>
 
+#include "cpu/lanes.h"
 #include "cpu/quad_textures.h"
 #include "cpu/shaded_vertex.h"
+#include "cpu/twins/glsl_quad.h"
 #include "scene/scene_frame.h"
 
 namespace sheen::cpu {
@@ -56,8 +61,11 @@ struct DrawUniforms {
 
 using VertexShaderFn = void (*)(const glm::dvec3& attribute, const DrawUniforms& u,
                                 const TwinVariant& variant, ShadedVertex& out);
-using FragmentShaderFn = glm::dvec4 (*)(const double* varyings, const DrawUniforms& u,
-                                        const TwinVariant& variant, QuadTextures& textures);
+// A quad's interpolated varyings: varying i of fragment k is [i][k].
+using QuadVaryings = std::array<Lanes, kMaxVaryings>;
+
+using FragmentShaderFn = glsl_quad::vec4 (*)(const QuadVaryings& varyings, const DrawUniforms& u,
+                                             const TwinVariant& variant, QuadTextures& textures);
 
 struct VertexTwin {
   const char* file;   // "torus.vert"
@@ -69,6 +77,7 @@ struct FragmentTwin {
   const char* file;    // "06_bump_lit.frag"
   FragmentShaderFn run;
   unsigned samplers;   // bit u: reads texture unit u
+  int texture_calls;   // per run, the same in every run (uniform control flow)
 };
 
 inline constexpr unsigned unit_bit(int unit) { return 1u << unit; }

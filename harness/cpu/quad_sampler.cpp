@@ -1,0 +1,270 @@
+#include "cpu/quad_sampler.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace sheen::cpu {
+namespace {
+
+constexpr double kByte = 1.0 / 255.0;
+constexpr double kMaxTexelCoordinate = 4503599627370496.0;  // 2^52, as texture_sampler.cpp
+
+// The level each lane reads (cube faces and mip levels may differ per lane).
+using LaneLevels = std::array<const Image8*, kLanes>;
+
+Lanes lane_widths(const LaneLevels& level) {
+  return Lanes{double(level[0]->width), double(level[1]->width), double(level[2]->width), double(level[3]->width)};
+}
+Lanes lane_heights(const LaneLevels& level) {
+  return Lanes{double(level[0]->height), double(level[1]->height), double(level[2]->height),
+               double(level[3]->height)};
+}
+
+Lanes weight8(const Lanes& x) { return floor(x * 256.0 + 0.5) / 256.0; }
+
+// Texel index of integral x for REPEAT: x - size floor(x / size), which is x
+// itself for 0 <= x < size (texture_sampler.cpp's repeat_index), and 0 where
+// that rounds to size.
+Lanes repeat_index(const Lanes& x, const Lanes& size) {
+  const Lanes m = x - size * floor(x / size);
+  return select(m >= size, broadcast(0.0), m);
+}
+
+// CLAMP_TO_EDGE of integral x: clamped to [0, size - 1] (exact in double).
+Lanes clamp_index(const Lanes& x, const Lanes& size) {
+  const Lanes last = size - 1.0;
+  return select(x < 0.0, broadcast(0.0), select(x > last, last, x));
+}
+
+// Each lane's bilinear footprint: texel rows/columns and the four weights.
+struct Footprint {
+  Lanes i0, i1, j0, j1;
+  std::array<Lanes, 4> weight;  // 00, 10, 01, 11
+  LaneMask valid;               // |u|, |v| < 2^52 (the others read 0)
+};
+
+template <Wrap W, bool Weights8>
+Footprint footprint(const LaneLevels& level, const Lanes& s, const Lanes& t) {
+  const Lanes width = lane_widths(level), height = lane_heights(level);
+  Lanes u = s * width - 0.5, v = t * height - 0.5;
+  Footprint f;
+  f.valid = (abs(u) < kMaxTexelCoordinate) & (abs(v) < kMaxTexelCoordinate);
+  u = select(f.valid, u, broadcast(0.0));  // keeps the invalid lanes' indices in range
+  v = select(f.valid, v, broadcast(0.0));
+  const Lanes fu = floor(u), fv = floor(v);
+  const Lanes alpha = Weights8 ? weight8(u - fu) : u - fu, beta = Weights8 ? weight8(v - fv) : v - fv;
+  if constexpr (W == Wrap::repeat) {  // wrap(x + 1) = (wrap(x) + 1) mod size
+    f.i0 = repeat_index(fu, width);
+    f.j0 = repeat_index(fv, height);
+    f.i1 = select(f.i0 + 1.0 == width, broadcast(0.0), f.i0 + 1.0);
+    f.j1 = select(f.j0 + 1.0 == height, broadcast(0.0), f.j0 + 1.0);
+  } else {
+    f.i0 = clamp_index(fu, width);
+    f.j0 = clamp_index(fv, height);
+    f.i1 = clamp_index(fu + 1.0, width);
+    f.j1 = clamp_index(fv + 1.0, height);
+  }
+  f.weight = {(1.0 - alpha) * (1.0 - beta), alpha * (1.0 - beta), (1.0 - alpha) * beta, alpha * beta};
+  return f;
+}
+
+// Lane k's texel (i, j) of its level, or a zero texel for a lane not sampled.
+using TexelRow = std::array<const std::uint8_t*, kLanes>;
+
+template <int Channels>
+TexelRow texels(const LaneLevels& level, const Lanes& i, const Lanes& j, unsigned lanes) {
+  static constexpr std::uint8_t kZeroTexel[4] = {};
+  const LaneInts ii = __builtin_convertvector(i, LaneInts), jj = __builtin_convertvector(j, LaneInts);
+  TexelRow t;
+  for (int k = 0; k < kLanes; ++k) {
+    t[k] = (lanes & (1u << k)) ? level[k]->pixels.data() + (static_cast<std::size_t>(jj[k]) * level[k]->width + ii[k]) * Channels
+                               : kZeroTexel;
+  }
+  return t;
+}
+
+// Channel c of each lane's texel, exactly converted (as k -> double).
+Lanes channel(const TexelRow& t, int c) { return __builtin_convertvector((LaneInts{t[0][c], t[1][c], t[2][c], t[3][c]}), Lanes); }
+
+// The lanes' weighted sums, channel by channel, as texture_sampler.cpp's
+// blend; table 15.1: missing G, B read 0, A reads 1; invalid lanes read 0.
+template <int Channels>
+QuadColor blend(const LaneLevels& level, const Footprint& f, unsigned lanes) {
+  const TexelRow t00 = texels<Channels>(level, f.i0, f.j0, lanes), t10 = texels<Channels>(level, f.i1, f.j0, lanes);
+  const TexelRow t01 = texels<Channels>(level, f.i0, f.j1, lanes), t11 = texels<Channels>(level, f.i1, f.j1, lanes);
+  QuadColor r = {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
+  for (int c = 0; c < Channels; ++c) {
+    r[c] = (f.weight[0] * channel(t00, c) + f.weight[1] * channel(t10, c) + f.weight[2] * channel(t01, c) +
+            f.weight[3] * channel(t11, c)) *
+           kByte;
+  }
+  for (Lanes& v : r) v = select(f.valid, v, broadcast(0.0));
+  return r;
+}
+
+template <Wrap W, bool Weights8>
+QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes) {
+  const Footprint f = footprint<W, Weights8>(level, st[0], st[1]);
+  switch (level[0]->channels) {  // the same in every lane: one texture's levels or faces
+    case 0: return {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
+    case 1: return blend<1>(level, f, lanes);
+    case 2: return blend<2>(level, f, lanes);
+    case 3: return blend<3>(level, f, lanes);
+    default: return blend<4>(level, f, lanes);
+  }
+}
+
+// texture_sampler.cpp's sample_bilinear, per lane.
+QuadColor sample_bilinear_quad(const LaneLevels& level, Wrap wrap, const QuadCoord2& st, unsigned lanes,
+                               TextureModel model) {
+  const bool weights8 = model == TextureModel::filter_unorm8;
+  if (wrap == Wrap::repeat) {
+    return weights8 ? bilinear<Wrap::repeat, true>(level, st, lanes) : bilinear<Wrap::repeat, false>(level, st, lanes);
+  }
+  return weights8 ? bilinear<Wrap::clamp_to_edge, true>(level, st, lanes)
+                  : bilinear<Wrap::clamp_to_edge, false>(level, st, lanes);
+}
+
+// Each lane's choice among a chain's levels for its lambda (filter_levels):
+// magnify or past the last level: one level (`fine`); else levels d1 and
+// d1 + 1 blended by `frac`.
+struct LevelChoice {
+  LaneLevels fine{}, coarse{};
+  Lanes frac{};
+  LaneMask blended{};
+};
+
+void choose_level(const MipChain& mips, double lambda, int k, TextureModel model, LevelChoice& c) {
+  const int q = static_cast<int>(mips.levels.size()) - 1;
+  c.fine[k] = c.coarse[k] = &mips.levels[0];
+  if (!(lambda > 0.0)) return;  // also NaN
+  if (lambda >= q) {
+    c.fine[k] = c.coarse[k] = &mips.levels[static_cast<std::size_t>(q)];
+    return;
+  }
+  const double d1 = std::floor(lambda);
+  const double f = lambda - d1;
+  c.frac[k] = model == TextureModel::filter_unorm8 ? std::floor(f * 256.0 + 0.5) / 256.0 : f;
+  c.blended[k] = -1;
+  c.fine[k] = &mips.levels[static_cast<std::size_t>(d1)];
+  c.coarse[k] = &mips.levels[static_cast<std::size_t>(d1) + 1];
+}
+
+// filter_levels then sample_mipmapped's rounding, per lane.
+QuadColor filter_chosen(const LevelChoice& c, Wrap wrap, const QuadCoord2& st, unsigned lanes, TextureModel model) {
+  QuadColor r = sample_bilinear_quad(c.fine, wrap, st, lanes, model);
+  if (any(c.blended)) {
+    const QuadColor t2 = sample_bilinear_quad(c.coarse, wrap, st, lanes, model);
+    for (int i = 0; i < 4; ++i) r[i] = select(c.blended, (1.0 - c.frac) * r[i] + c.frac * t2[i], r[i]);
+  }
+  if (model == TextureModel::filter_unorm8) {  // round_unorm8: std::clamp(v, 0, 1), then k / 255
+    for (Lanes& v : r) {
+      const Lanes clamped = select(v < 0.0, broadcast(0.0), select(1.0 < v, broadcast(1.0), v));
+      v = floor(clamped * 255.0 + 0.5) * kByte;
+    }
+  }
+  for (Lanes& v : r) {  // lanes not asked for read 0
+    for (int k = 0; k < kLanes; ++k) {
+      if ((lanes & (1u << k)) == 0) v[k] = 0.0;
+    }
+  }
+  return r;
+}
+
+// Table 8.19's (sc, tc, ma) of (x, y, z) on each lane's face (masks m[f]).
+struct LaneFaceAxes {
+  Lanes sc, tc, ma;
+};
+
+struct LaneFaces {
+  std::array<LaneMask, 6> is;  // is[f]: the lanes on face f
+  std::array<int, kLanes> face;
+};
+
+// major_axis_face per lane: the same comparisons, so ties and the zero
+// vector go where the scalar sends them.
+LaneFaces select_faces(const QuadCoord3& r) {
+  const Lanes ax = abs(r[0]), ay = abs(r[1]), az = abs(r[2]);
+  const LaneMask x_major = (ax >= ay) & (ax >= az);
+  const LaneMask y_major = ~x_major & (ay >= az);
+  const LaneMask z_major = ~x_major & ~y_major;
+  LaneFaces f;
+  f.is = {x_major & (r[0] >= 0.0), x_major & ~(r[0] >= 0.0), y_major & (r[1] >= 0.0),
+          y_major & ~(r[1] >= 0.0), z_major & (r[2] >= 0.0), z_major & ~(r[2] >= 0.0)};
+  for (int k = 0; k < kLanes; ++k) {
+    f.face[k] = 0;
+    for (int i = 0; i < 6; ++i) {
+      if (f.is[static_cast<std::size_t>(i)][k]) f.face[k] = i;
+    }
+  }
+  return f;
+}
+
+LaneFaceAxes face_axes(const LaneFaces& f, const Lanes& x, const Lanes& y, const Lanes& z) {
+  // +x: (-z, -y, x)  -x: (z, -y, -x)  +y: (x, z, y)  -y: (x, -z, -y)  +z: (x, -y, z)  -z: (-x, -y, -z)
+  const Lanes sc = select(f.is[0], -z, select(f.is[1], z, select(f.is[5], -x, x)));
+  const Lanes tc = select(f.is[2], z, select(f.is[3], -z, -y));
+  const Lanes ma = select(f.is[0], x, select(f.is[1], -x, select(f.is[2], y, select(f.is[3], -y, select(f.is[4], z, -z)))));
+  return {sc, tc, ma};
+}
+
+LaneFaceAxes face_axes(const LaneFaces& f, const glm::dvec3& d) {
+  return face_axes(f, broadcast(d.x), broadcast(d.y), broadcast(d.z));
+}
+
+// face_coord_derivative, per lane: ds = (dsc - sc dma / ma) / (2 ma).
+QuadCoord2 face_coord_derivative(const LaneFaceAxes& a, const LaneFaceAxes& d) {
+  return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
+}
+
+// texture_sampler.cpp's filter_lambda per lane (lod_argument, then the
+// logarithm only where the argument exceeds 1).
+Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& dst_dx, const QuadCoord2& dst_dy,
+                    TextureModel model) {
+  const Lanes dxx = dst_dx[0] * width, dxy = dst_dx[1] * height;
+  const Lanes dyx = dst_dy[0] * width, dyy = dst_dy[1] * height;
+  auto max = [](const Lanes& a, const Lanes& b) { return select(a < b, b, a); };  // std::max
+  Lanes value, scale;
+  if (model == TextureModel::lod_lower_bound || model == TextureModel::lod_upper_bound) {
+    const Lanes mu = max(abs(dxx), abs(dyx)), mv = max(abs(dxy), abs(dyy));
+    value = model == TextureModel::lod_lower_bound ? max(mu, mv) : mu + mv;
+    scale = broadcast(1.0);
+  } else {
+    value = max(dxx * dxx + dxy * dxy, dyx * dyx + dyy * dyy);
+    scale = broadcast(0.5);
+  }
+  Lanes lambda = broadcast(0.0);
+  for (int k = 0; k < kLanes; ++k) {
+    if (value[k] > 1.0) lambda[k] = scale[k] * std::log2(value[k]);
+  }
+  return lambda;
+}
+
+}  // namespace
+
+QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
+                                unsigned lanes, TextureModel model) {
+  LevelChoice c;
+  for (int k = 0; k < kLanes; ++k) choose_level(mips, lambda, k, model, c);
+  return filter_chosen(c, wrap, st, lanes, model);
+}
+
+QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx, const glm::dvec3& ddy,
+                           unsigned lanes, TextureModel model) {
+  const LaneFaces faces = select_faces(r);
+  const LaneFaceAxes a = face_axes(faces, r[0], r[1], r[2]);
+  const LaneMask on_axis = a.ma == 0.0;  // the zero vector: the face's centre
+  const QuadCoord2 st = {select(on_axis, broadcast(0.5), 0.5 * (a.sc / a.ma + 1.0)),
+                         select(on_axis, broadcast(0.5), 0.5 * (a.tc / a.ma + 1.0))};
+  const QuadCoord2 dx = face_coord_derivative(a, face_axes(faces, ddx));
+  const QuadCoord2 dy = face_coord_derivative(a, face_axes(faces, ddy));
+  LaneLevels level0;
+  for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
+  const Lanes lambda = filter_lambda(lane_widths(level0), lane_heights(level0), dx, dy, model);
+  LevelChoice c;
+  for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
+  return filter_chosen(c, Wrap::clamp_to_edge, st, lanes, model);
+}
+
+}  // namespace sheen::cpu

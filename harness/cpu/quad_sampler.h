@@ -1,0 +1,26 @@
+#pragma once
+// Texture lookups for the four fragments of a quad at once (lane k =
+// fragment k, lanes.h): texture_sampler.h's arithmetic, the same operations
+// in the same order lane by lane, so each lane equals the scalar function's
+// result bit for bit (tests/unit/test_cpu_fast_paths.cpp checks it for every
+// model). texture_sampler.h is the one that reads like the spec; this is the
+// one the renderer runs. Lanes not in `lanes` (bit k) read zero.
+#include <glm/glm.hpp>
+
+#include "assets/texture_data.h"
+#include "cpu/quad_textures.h"
+#include "cpu/texture_model.h"
+#include "cpu/texture_sampler.h"
+
+namespace sheen::cpu {
+
+// Lane k: sample_mipmapped(mips, wrap, (s[k], t[k]), lambda, model). One
+// level of detail for the quad, as a 2D call has.
+QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
+                                unsigned lanes, TextureModel model = TextureModel::exact);
+
+// Lane k: sample_cube(mips, direction of lane k, ddx, ddy, model).
+QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& direction, const glm::dvec3& ddx,
+                           const glm::dvec3& ddy, unsigned lanes, TextureModel model = TextureModel::exact);
+
+}  // namespace sheen::cpu
