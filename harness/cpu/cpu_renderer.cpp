@@ -45,7 +45,8 @@ ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptio
   }
   const cpu::TileBins bins = cpu::bin_primitives(primitives, scene.width, scene.height);
 
-  // glClear (17.4.3): background colour with alpha 0, depth 1.
+  // glClear (17.4.3): background colour with alpha 0, depth 1 (each tile
+  // cleared just before it is rasterised: framebuffer.h).
   cpu::Framebuffer fb(scene.width, scene.height, scene.format, glm::dvec4(scene.background_color, 0.0));
   cpu::render_tiles(bins, primitives, draws, fb, thread_count(options), options.texture_model);
   return fb.take_image();

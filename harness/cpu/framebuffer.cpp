@@ -1,7 +1,6 @@
 #include "cpu/framebuffer.h"
 
-#include <array>
-
+#include <cstring>
 
 namespace sheen::cpu {
 namespace {
@@ -34,29 +33,53 @@ LaneFloats to_unorm8(const Lanes& v) {
 
 }  // namespace
 
-Framebuffer::Framebuffer(int width, int height, OutputFormat format, const glm::dvec4& clear_color)
-    : format_(format), image_(width, height, 4), depth_(static_cast<std::size_t>(width) * height, 1.0) {
-  if (width == 0 || height == 0) return;
-  write_color(0, height - 1, clear_color);  // picture pixel 0
-  for (std::size_t i = 4; i < image_.pixels.size(); ++i) image_.pixels[i] = image_.pixels[i - 4];
+glm::vec4 stored_color(OutputFormat format, const glm::dvec4& color) {
+  glm::vec4 c;
+  for (int k = 0; k < 4; ++k) c[k] = format == OutputFormat::png ? to_unorm8(color[k]) : static_cast<float>(color[k]);
+  return c;
 }
 
-void Framebuffer::write_color(int x, int y, const glm::dvec4& color) {
-  float* p = pixel(x, y);
-  if (format_ == OutputFormat::png) {
-    for (int k = 0; k < 4; ++k) p[k] = to_unorm8(color[k]);
-  } else {
-    for (int k = 0; k < 4; ++k) p[k] = static_cast<float>(color[k]);
+void TileTarget::begin(OutputFormat format, int x0, int y0, int x1, int y1, const glm::vec4& clear) {
+  format_ = format;
+  x0_ = x0, y0_ = y0, x1_ = x1, y1_ = y1;
+  stride_ = x1 - x0;
+  const std::size_t pixels = static_cast<std::size_t>(stride_) * (y1 - y0);
+  color_.resize(4 * pixels);
+  depth_.assign(pixels, 1.0);
+  for (std::size_t i = 0; i < pixels; ++i) std::memcpy(&color_[4 * i], &clear, sizeof clear);
+}
+
+void TileTarget::write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba) {
+  std::array<LaneFloats, 4> c;
+  for (int i = 0; i < 4; ++i) c[i] = format_ == OutputFormat::png ? to_unorm8(rgba[i]) : __builtin_convertvector(rgba[i], LaneFloats);
+  // Transposed: lane k's RGBA together, one store per pixel.
+  const LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
+  const LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
+  const LaneFloats rg23 = __builtin_shuffle(c[0], c[1], LaneInts{2, 6, 3, 7});
+  const LaneFloats ba23 = __builtin_shuffle(c[2], c[3], LaneInts{2, 6, 3, 7});
+  const std::array<LaneFloats, kLanes> pixels = {
+      __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
+      __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
+  for (int k = 0; k < kLanes; ++k) {
+    if (fragments & (1u << k)) std::memcpy(&color_[4 * offset(x + (k & 1), y + (k >> 1))], &pixels[k], sizeof(LaneFloats));
   }
 }
 
-void Framebuffer::write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba) {
-  std::array<LaneFloats, 4> c;
-  for (int i = 0; i < 4; ++i) c[i] = format_ == OutputFormat::png ? to_unorm8(rgba[i]) : __builtin_convertvector(rgba[i], LaneFloats);
-  for (int k = 0; k < kLanes; ++k) {
-    if ((fragments & (1u << k)) == 0) continue;
-    float* p = pixel(x + (k & 1), y + (k >> 1));
-    for (int i = 0; i < 4; ++i) p[i] = c[i][k];
+Framebuffer::Framebuffer(int width, int height, OutputFormat format, const glm::dvec4& clear_color, bool keep_depth)
+    : format_(format),
+      image_(width, height, 4),
+      clear_pixel_(stored_color(format, clear_color)),
+      depth_(keep_depth ? static_cast<std::size_t>(width) * height : 0, 1.0) {}
+
+void Framebuffer::store(const TileTarget& tile) {
+  const std::size_t row_floats = 4 * static_cast<std::size_t>(tile.x1() - tile.x0());
+  for (int y = tile.y0(); y < tile.y1(); ++y) {
+    std::memcpy(&image_.pixels[image_.index(tile.x0(), image_.height - 1 - y)], tile.color(tile.x0(), y),
+                row_floats * sizeof(float));
+    if (depth_.empty()) continue;
+    for (int x = tile.x0(); x < tile.x1(); ++x) {
+      depth_[static_cast<std::size_t>(y) * image_.width + x] = tile.depth(x, y);
+    }
   }
 }
 

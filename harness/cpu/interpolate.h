@@ -16,13 +16,7 @@ using QuadWeights = std::array<Lanes, 3>;
 
 inline QuadWeights barycentric(const RasterTriangle& t, const Quad& q) {
   const double area = static_cast<double>(t.area2);
-  QuadWeights abc;
-  for (int i = 0; i < 3; ++i) {
-    const Lanes e = {static_cast<double>(q.edge[0][i]), static_cast<double>(q.edge[1][i]),
-                     static_cast<double>(q.edge[2][i]), static_cast<double>(q.edge[3][i])};
-    abc[i] = e / area;
-  }
-  return abc;
+  return {q.edge[0] / area, q.edge[1] / area, q.edge[2] / area};
 }
 
 // Equation 14.10: depth is interpolated linearly in window space.

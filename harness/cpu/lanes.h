@@ -45,6 +45,19 @@ inline Lanes floor(const Lanes& x) { return each_lane(x, [](double v) { return s
 #endif
 // The sign bit cleared, as std::abs.
 inline Lanes abs(const Lanes& x) { return (Lanes)((LaneMask)x & INT64_MAX); }
+// Bit k of `bits` as lane k's mask.
+inline LaneMask lane_mask(unsigned bits) {
+  return LaneMask{-std::int64_t(bits & 1), -std::int64_t((bits >> 1) & 1), -std::int64_t((bits >> 2) & 1),
+                  -std::int64_t((bits >> 3) & 1)};
+}
+// Lane k's mask as bit k.
+inline unsigned lane_bits(LaneMask m) {
+#ifdef __AVX__
+  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
+#else
+  return (m[0] ? 1u : 0u) | (m[1] ? 2u : 0u) | (m[2] ? 4u : 0u) | (m[3] ? 8u : 0u);
+#endif
+}
 inline bool any(LaneMask m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
 
 }  // namespace sheen::cpu

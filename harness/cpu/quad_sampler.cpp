@@ -1,8 +1,11 @@
 #include "cpu/quad_sampler.h"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace sheen::cpu {
 namespace {
@@ -69,30 +72,37 @@ Footprint footprint(const LaneLevels& level, const Lanes& s, const Lanes& t) {
   return f;
 }
 
-// Lane k's texel (i, j) of its level, or a zero texel for a lane not sampled.
-using TexelRow = std::array<const std::uint8_t*, kLanes>;
-
-template <int Channels>
-TexelRow texels(const LaneLevels& level, const Lanes& i, const Lanes& j, unsigned lanes) {
-  static constexpr std::uint8_t kZeroTexel[4] = {};
+// The four bytes from texel (i, j) of each lane's level (0 for a lane not
+// sampled): its channels in the low bytes, little-endian. At a level's end
+// only the bytes it has are read.
+LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, unsigned lanes) {
+  static_assert(std::endian::native == std::endian::little);
   const LaneInts ii = __builtin_convertvector(i, LaneInts), jj = __builtin_convertvector(j, LaneInts);
-  TexelRow t;
+  LaneInts words{};
   for (int k = 0; k < kLanes; ++k) {
-    t[k] = (lanes & (1u << k)) ? level[k]->pixels.data() + (static_cast<std::size_t>(jj[k]) * level[k]->width + ii[k]) * Channels
-                               : kZeroTexel;
+    if ((lanes & (1u << k)) == 0) continue;
+    const Image8& l = *level[k];
+    const std::size_t offset = l.index(ii[k], jj[k]);
+    std::uint32_t w = 0;
+    if (offset + 4 <= l.pixels.size()) {
+      std::memcpy(&w, &l.pixels[offset], 4);  // one load
+    } else {
+      for (std::size_t b = offset; b < l.pixels.size(); ++b) w |= std::uint32_t{l.pixels[b]} << (8 * (b - offset));
+    }
+    words[k] = static_cast<std::int32_t>(w);
   }
-  return t;
+  return words;
 }
 
-// Channel c of each lane's texel, exactly converted (as k -> double).
-Lanes channel(const TexelRow& t, int c) { return __builtin_convertvector((LaneInts{t[0][c], t[1][c], t[2][c], t[3][c]}), Lanes); }
+// Byte c of each lane's word, exactly converted (as k -> double).
+Lanes channel(const LaneInts& words, int c) { return __builtin_convertvector((words >> (8 * c)) & 0xFF, Lanes); }
 
 // The lanes' weighted sums, channel by channel, as texture_sampler.cpp's
 // blend; table 15.1: missing G, B read 0, A reads 1; invalid lanes read 0.
 template <int Channels>
 QuadColor blend(const LaneLevels& level, const Footprint& f, unsigned lanes) {
-  const TexelRow t00 = texels<Channels>(level, f.i0, f.j0, lanes), t10 = texels<Channels>(level, f.i1, f.j0, lanes);
-  const TexelRow t01 = texels<Channels>(level, f.i0, f.j1, lanes), t11 = texels<Channels>(level, f.i1, f.j1, lanes);
+  const LaneInts t00 = texel_words(level, f.i0, f.j0, lanes), t10 = texel_words(level, f.i1, f.j0, lanes);
+  const LaneInts t01 = texel_words(level, f.i0, f.j1, lanes), t11 = texel_words(level, f.i1, f.j1, lanes);
   QuadColor r = {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
   for (int c = 0; c < Channels; ++c) {
     r[c] = (f.weight[0] * channel(t00, c) + f.weight[1] * channel(t10, c) + f.weight[2] * channel(t01, c) +
@@ -164,11 +174,8 @@ QuadColor filter_chosen(const LevelChoice& c, Wrap wrap, const QuadCoord2& st, u
       v = floor(clamped * 255.0 + 0.5) * kByte;
     }
   }
-  for (Lanes& v : r) {  // lanes not asked for read 0
-    for (int k = 0; k < kLanes; ++k) {
-      if ((lanes & (1u << k)) == 0) v[k] = 0.0;
-    }
-  }
+  const LaneMask asked = lane_mask(lanes);  // the others read 0
+  for (Lanes& v : r) v = select(asked, v, broadcast(0.0));
   return r;
 }
 
@@ -192,12 +199,9 @@ LaneFaces select_faces(const QuadCoord3& r) {
   LaneFaces f;
   f.is = {x_major & (r[0] >= 0.0), x_major & ~(r[0] >= 0.0), y_major & (r[1] >= 0.0),
           y_major & ~(r[1] >= 0.0), z_major & (r[2] >= 0.0), z_major & ~(r[2] >= 0.0)};
-  for (int k = 0; k < kLanes; ++k) {
-    f.face[k] = 0;
-    for (int i = 0; i < 6; ++i) {
-      if (f.is[static_cast<std::size_t>(i)][k]) f.face[k] = i;
-    }
-  }
+  // face = 2 * axis + (negative), from the masks (-1 where set).
+  const LaneMask face = -(f.is[1] | f.is[3] | f.is[5]) - 2 * y_major - 4 * z_major;
+  for (int k = 0; k < kLanes; ++k) f.face[k] = static_cast<int>(face[k]);
   return f;
 }
 
@@ -235,8 +239,9 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
     scale = broadcast(0.5);
   }
   Lanes lambda = broadcast(0.0);
+  const unsigned minified = lane_bits(value > 1.0);  // none, mostly: the backdrop is magnified
   for (int k = 0; k < kLanes; ++k) {
-    if (value[k] > 1.0) lambda[k] = scale[k] * std::log2(value[k]);
+    if (minified & (1u << k)) lambda[k] = scale[k] * std::log2(value[k]);
   }
   return lambda;
 }
@@ -246,7 +251,13 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
 QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
                                 unsigned lanes, TextureModel model) {
   LevelChoice c;
-  for (int k = 0; k < kLanes; ++k) choose_level(mips, lambda, k, model, c);
+  choose_level(mips, lambda, 0, model, c);  // one lambda: every lane alike
+  for (int k = 1; k < kLanes; ++k) {
+    c.fine[k] = c.fine[0];
+    c.coarse[k] = c.coarse[0];
+  }
+  c.frac = broadcast(c.frac[0]);
+  c.blended = c.blended[0] ? ~LaneMask{} : LaneMask{};
   return filter_chosen(c, wrap, st, lanes, model);
 }
 
@@ -263,7 +274,11 @@ QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm:
   for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
   const Lanes lambda = filter_lambda(lane_widths(level0), lane_heights(level0), dx, dy, model);
   LevelChoice c;
-  for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
+  if (!any(lambda > 0.0)) {  // magnified everywhere (the backdrop, mostly): level 0 of each face
+    c.fine = c.coarse = level0;
+  } else {
+    for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
+  }
   return filter_chosen(c, Wrap::clamp_to_edge, st, lanes, model);
 }
 

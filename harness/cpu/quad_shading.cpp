@@ -15,25 +15,25 @@ struct QuadInput {
 };
 
 // 17.3.4: the covered fragments whose depth is less than the stored one.
-unsigned depth_test(const QuadInput& q, Framebuffer& fb) {
+unsigned depth_test(const QuadInput& q, TileTarget& target) {
   unsigned passed = 0;
   for (int k = 0; k < kLanes; ++k) {
-    if ((q.mask & (1u << k)) && q.depth[k] < fb.depth(q.x + (k & 1), q.y + (k >> 1))) passed |= 1u << k;
+    if ((q.mask & (1u << k)) && q.depth[k] < target.depth(q.x + (k & 1), q.y + (k >> 1))) passed |= 1u << k;
   }
   return passed;
 }
 
 // The twin on the quad's four fragments with vertex weights `weights`;
 // colour and depth of the `passed` ones written.
-void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const QuadWeights& weights, Framebuffer& fb,
+void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const QuadWeights& weights, TileTarget& target,
            QuadTextures& textures) {
   QuadVaryings varyings;
   interpolate(weights, draw.vertices[q.id[0]].varyings.data(), draw.vertices[q.id[1]].varyings.data(),
               draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, varyings.data());
   const glsl_quad::vec4 color = run_fragment_twin(draw, varyings, passed, textures);
-  fb.write_quad_color(q.x, q.y, passed, {color.x, color.y, color.z, color.w});
+  target.write_quad_color(q.x, q.y, passed, {color.x, color.y, color.z, color.w});
   for (int k = 0; k < kLanes; ++k) {
-    if (passed & (1u << k)) fb.depth(q.x + (k & 1), q.y + (k >> 1)) = q.depth[k];
+    if (passed & (1u << k)) target.depth(q.x + (k & 1), q.y + (k >> 1)) = q.depth[k];
   }
 }
 
@@ -48,25 +48,25 @@ glsl_quad::vec4 run_fragment_twin(const DrawState& draw, const QuadVaryings& var
   return color;
 }
 
-void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw, Framebuffer& fb,
+void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw, TileTarget& target,
                 QuadTextures& textures) {
   const QuadWeights abc = barycentric(t, quad);
   const QuadInput q{quad.x, quad.y, quad.mask, window_depth(t, abc), t.id};
-  const unsigned passed = depth_test(q, fb);
+  const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
-  shade(q, passed, draw, perspective_weights(t, abc), fb, textures);
+  shade(q, passed, draw, perspective_weights(t, abc), target, textures);
 }
 
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
-                     Framebuffer& fb, QuadTextures& textures) {
+                     TileTarget& target, QuadTextures& textures) {
   Lanes t{};
   for (int k = 0; k < kLanes; ++k) t[k] = line_parameter(line, x + (k & 1), y + (k >> 1));
   const QuadInput q{x, y, mask, (1.0 - t) * line.a.z + t * line.b.z, {line.id[0], line.id[1], line.id[0]}};
-  const unsigned passed = depth_test(q, fb);
+  const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
   // 14.5.1: ((1 - t) f_a / w_a + t f_b / w_b) / ((1 - t) / w_a + t / w_b).
   const Lanes pa = (1.0 - t) * line.a.inv_w, pb = t * line.b.inv_w;
-  shade(q, passed, draw, {pa / (pa + pb), pb / (pa + pb), broadcast(0.0)}, fb, textures);
+  shade(q, passed, draw, {pa / (pa + pb), pb / (pa + pb), broadcast(0.0)}, target, textures);
 }
 
 }  // namespace sheen::cpu

@@ -25,13 +25,13 @@ glsl_quad::vec4 run_fragment_twin(const DrawState& draw, const QuadVaryings& var
                                   QuadTextures& textures);
 
 // A triangle's quad (rasterizer.h).
-void shade_quad(const Quad& quad, const RasterTriangle& triangle, const DrawState& draw, Framebuffer& fb,
+void shade_quad(const Quad& quad, const RasterTriangle& triangle, const DrawState& draw, TileTarget& target,
                 QuadTextures& textures);
 
 // A line's quad at even (x, y); mask bit k: fragment k (rasterizer.h's
 // order) is one of the line's. Varyings and depth per 14.5.1 from
 // line_parameter: perspective-correct, depth linear in t.
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
-                     Framebuffer& fb, QuadTextures& textures);
+                     TileTarget& target, QuadTextures& textures);
 
 }  // namespace sheen::cpu

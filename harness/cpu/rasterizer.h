@@ -21,6 +21,8 @@
 
 #include <glm/glm.hpp>
 
+#include "cpu/lanes.h"
+
 namespace sheen::cpu {
 
 inline constexpr int kSubpixelBits = 8;
@@ -60,13 +62,16 @@ std::optional<RasterTriangle> setup_triangle(const std::array<WindowVertex, 3>& 
                                              int height);
 
 // A 2x2 quad at even (x, y). Fragment k is pixel (x + (k & 1), y + (k >> 1)):
-// 0 and 1 on the lower row, 2 and 3 on the upper one. edge[k][i] is edge
-// function i at the centre of fragment k (so its barycentric coordinate i is
-// edge[k][i] / area2); it is defined for helper fragments too.
+// 0 and 1 on the lower row, 2 and 3 on the upper one. Lane k of edge[i]
+// (lanes.h) is edge function i at the centre of fragment k (so its
+// barycentric coordinate i is edge[i][k] / area2); it is defined for helper
+// fragments too. The edge values are integers below 2^53 in magnitude
+// (window coordinates inside the guard band, centres inside a viewport of at
+// most 16384 pixels: |e| < 2^52.4), so the doubles hold them exactly.
 struct Quad {
   int x = 0, y = 0;
   unsigned mask = 0;  // bit k: fragment k is covered and inside the rectangle
-  std::array<std::array<std::int64_t, 3>, 4> edge{};
+  std::array<Lanes, 3> edge{};
 };
 
 // Edge function i at the centre of pixel (px, py).
@@ -105,6 +110,14 @@ inline std::pair<std::int64_t, std::int64_t> coverable_quads(const std::array<st
   return {n0, std::max(n0, n1)};
 }
 
+// Bit k: fragment k of the quad at (x, y) lies inside rect.
+inline unsigned quad_inside(const PixelRect& rect, int x, int y) {
+  auto in = [](int p, int lo, int hi) { return p >= lo && p < hi; };
+  const unsigned columns = (in(x, rect.x0, rect.x1) ? 0x5u : 0u) | (in(x + 1, rect.x0, rect.x1) ? 0xAu : 0u);
+  const unsigned rows = (in(y, rect.y0, rect.y1) ? 0x3u : 0u) | (in(y + 1, rect.y0, rect.y1) ? 0xCu : 0u);
+  return columns & rows;
+}
+
 // Calls visit(const Quad&) for each quad of `rect` (even-aligned) that has a
 // covered fragment, bottom to top, left to right.
 template <class Visit>
@@ -115,33 +128,33 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
   const int qx0 = x0 & ~1, qy0 = y0 & ~1;
   const std::int64_t quads_per_row = (x1 - qx0 + 1) / 2;
   std::array<std::int64_t, 3> base{}, step_x{}, step_y{}, slack{};
+  std::array<Lanes, 3> lane_offset{};  // fragment k's edge values minus fragment 0's
+  std::array<LaneMask, 3> ties{};      // all lanes set where edge i owns its ties
   for (int i = 0; i < 3; ++i) {
     base[i] = edge_at(t, i, qx0, qy0);
     step_x[i] = edge_at(t, i, qx0 + 1, qy0) - base[i];
     step_y[i] = edge_at(t, i, qx0, qy0 + 1) - base[i];
     slack[i] = std::max<std::int64_t>(step_x[i], 0) + std::max<std::int64_t>(step_y[i], 0);
+    const double sx = static_cast<double>(step_x[i]), sy = static_cast<double>(step_y[i]);
+    lane_offset[i] = Lanes{0.0, sx, sy, sx + sy};
+    ties[i] = t.owns_ties[i] ? ~LaneMask{} : LaneMask{};
   }
-  // Edge values are stepped by exact int64 arithmetic: the same numbers as
-  // evaluating each centre afresh, with fewer multiplications in this loop
-  // (inlined into render_tiles, third in the profile). Each row skips the
-  // quads that no edge test can pass (large backdrop triangles' bounds cover
-  // many tiles they do not touch).
+  // Edge values are stepped by exact arithmetic (int64 along the rows, exact
+  // integral doubles along a row): the same numbers as evaluating each
+  // centre afresh. Each row skips the quads that no edge test can pass
+  // (large backdrop triangles' bounds cover many tiles they do not touch).
   Quad q;
   std::array<std::int64_t, 3> row = base;  // at (q.x, q.y) = (qx0, q.y)
   for (q.y = qy0; q.y < y1; q.y += 2) {
     const auto [n0, n1] = coverable_quads(row, step_x, slack, quads_per_row);
-    std::array<std::int64_t, 3> e{};  // at (q.x, q.y)
-    for (int i = 0; i < 3; ++i) e[i] = row[i] + n0 * 2 * step_x[i];
+    for (int i = 0; i < 3; ++i) q.edge[i] = static_cast<double>(row[i] + n0 * 2 * step_x[i]) + lane_offset[i];
     for (q.x = qx0 + static_cast<int>(2 * n0); q.x < qx0 + 2 * n1; q.x += 2) {
-      q.mask = 0;
-      for (int k = 0; k < 4; ++k) {
-        const int px = q.x + (k & 1), py = q.y + (k >> 1);
-        for (int i = 0; i < 3; ++i) q.edge[k][i] = e[i] + (k & 1) * step_x[i] + (k >> 1) * step_y[i];
-        const bool inside = px >= rect.x0 && px < rect.x1 && py >= rect.y0 && py < rect.y1;
-        if (inside && covers(t, q.edge[k])) q.mask |= 1u << k;
-      }
+      // covers() per lane: e > 0, or e == 0 on an edge that owns its ties.
+      LaneMask covered = ~LaneMask{};
+      for (int i = 0; i < 3; ++i) covered &= (q.edge[i] > 0.0) | ((q.edge[i] == 0.0) & ties[i]);
+      q.mask = lane_bits(covered) & quad_inside(rect, q.x, q.y);
       if (q.mask != 0) visit(q);
-      for (int i = 0; i < 3; ++i) e[i] += 2 * step_x[i];
+      for (int i = 0; i < 3; ++i) q.edge[i] += static_cast<double>(2 * step_x[i]);
     }
     for (int i = 0; i < 3; ++i) row[i] += 2 * step_y[i];
   }

@@ -12,7 +12,7 @@ namespace {
 
 // The line's fragments in rect, one quad at a time (line_fragments sorts
 // them by quad).
-void render_line(const RasterLine& line, const PixelRect& rect, const DrawState& draw, Framebuffer& fb,
+void render_line(const RasterLine& line, const PixelRect& rect, const DrawState& draw, TileTarget& target,
                  QuadTextures& textures, std::vector<glm::ivec2>& fragments) {
   line_fragments(line, rect, fragments);
   for (std::size_t i = 0; i < fragments.size();) {
@@ -21,39 +21,42 @@ void render_line(const RasterLine& line, const PixelRect& rect, const DrawState&
     for (; i < fragments.size() && (fragments[i].x & ~1) == qx && (fragments[i].y & ~1) == qy; ++i) {
       mask |= 1u << ((fragments[i].x - qx) + 2 * (fragments[i].y - qy));
     }
-    shade_line_quad(qx, qy, mask, line, draw, fb, textures);
+    shade_line_quad(qx, qy, mask, line, draw, target, textures);
   }
 }
 
 void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives,
-                 const std::vector<DrawState>& draws, Framebuffer& fb, QuadTextures& textures,
+                 const std::vector<DrawState>& draws, Framebuffer& frame, TileTarget& target, QuadTextures& textures,
                  std::vector<glm::ivec2>& fragments) {
   const PixelRect rect = bins.rect(tile);
+  target.begin(frame.format(), rect.x0, rect.y0, rect.x1, rect.y1, frame.clear_pixel());  // glClear of the tile
   for (std::uint32_t index : bins.primitives[tile]) {
     const PrimitiveList::Ref& ref = primitives.order[index];
     const DrawState& draw = draws[primitives.draw(ref)];
     if (ref.line) {
-      render_line(primitives.lines[ref.index], rect, draw, fb, textures, fragments);
+      render_line(primitives.lines[ref.index], rect, draw, target, textures, fragments);
       continue;
     }
     const RasterTriangle& t = primitives.triangles[ref.index];
-    for_each_quad(t, rect, [&](const Quad& q) { shade_quad(q, t, draw, fb, textures); });
+    for_each_quad(t, rect, [&](const Quad& q) { shade_quad(q, t, draw, target, textures); });
   }
+  frame.store(target);  // tiles own their pixels: no two threads store the same
 }
 
 }  // namespace
 
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
-                  Framebuffer& fb, int threads, TextureModel model) {
+                  Framebuffer& frame, int threads, TextureModel model) {
   std::atomic<int> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
     QuadTextures textures(model);
+    TileTarget target;
     std::vector<glm::ivec2> fragments;  // reused: no allocation per line
     try {
       for (int tile = next++; tile < bins.count(); tile = next++) {
-        render_tile(tile, bins, primitives, draws, fb, textures, fragments);
+        render_tile(tile, bins, primitives, draws, frame, target, textures, fragments);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);

@@ -13,6 +13,6 @@
 namespace sheen::cpu {
 
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
-                  Framebuffer& fb, int threads, TextureModel model = TextureModel::exact);
+                  Framebuffer& frame, int threads, TextureModel model = TextureModel::exact);
 
 }  // namespace sheen::cpu

@@ -40,22 +40,29 @@ void BM_GpuRender(benchmark::State& state, const std::string& name) {
   for (auto _ : state) benchmark::DoNotOptimize(gl().render(scene, shaders).image.pixels.data());
 }
 
-void BM_CpuRender(benchmark::State& state, const std::string& name) {
+// threads 0: render_cpu's default (one per hardware thread).
+void BM_CpuRender(benchmark::State& state, const std::string& name, int threads) {
   const sheen::Scene scene = task_scene(name);
-  sheen::render_cpu(scene, assets());  // warm: textures built
-  for (auto _ : state) benchmark::DoNotOptimize(sheen::render_cpu(scene, assets()).pixels.data());
+  sheen::CpuRenderOptions options;
+  options.threads = threads;
+  sheen::render_cpu(scene, assets(), options);  // warm: textures built
+  for (auto _ : state) benchmark::DoNotOptimize(sheen::render_cpu(scene, assets(), options).pixels.data());
 }
 
 const char* const kTasks[] = {"00_red",      "01_decal",    "02_diffuse",    "03_bump_diffuse",    "04_specular",
                               "05_diffspec", "06_bump_lit", "07_reflection", "08_bump_reflection", "09_combo"};
 
-// Registered pairwise so each task's GPU and CPU numbers come one after the other.
+// Registered per task so each task's GPU and CPU numbers come one after the other.
 const int kRegistered = [] {
   for (const char* task : kTasks) {
     benchmark::RegisterBenchmark((std::string("gpu/") + task).c_str(), BM_GpuRender, std::string(task))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
-    benchmark::RegisterBenchmark((std::string("cpu/") + task).c_str(), BM_CpuRender, std::string(task))
+    benchmark::RegisterBenchmark((std::string("cpu/") + task).c_str(), BM_CpuRender, std::string(task), 0)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    // One thread: how far the default's threads scale on the machine.
+    benchmark::RegisterBenchmark((std::string("cpu_1thread/") + task).c_str(), BM_CpuRender, std::string(task), 1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

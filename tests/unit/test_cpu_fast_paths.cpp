@@ -473,7 +473,16 @@ struct Visited {
 
 std::vector<Visited> walk(const RasterTriangle& t, const PixelRect& rect) {
   std::vector<Visited> out;
-  for_each_quad(t, rect, [&](const Quad& q) { out.push_back({q.x, q.y, q.mask, q.edge}); });
+  for_each_quad(t, rect, [&](const Quad& q) {
+    Visited v{q.x, q.y, q.mask, {}};
+    for (int k = 0; k < 4; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        v.edge[k][i] = static_cast<std::int64_t>(q.edge[i][k]);
+        EXPECT_EQ(static_cast<double>(v.edge[k][i]), q.edge[i][k]);  // integral, no fraction dropped
+      }
+    }
+    out.push_back(v);
+  });
   return out;
 }
 

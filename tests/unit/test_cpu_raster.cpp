@@ -202,7 +202,7 @@ const FragmentTwin kVaryingFrag = {"varying.frag", varying_frag, 0, 0};
 Framebuffer render(DrawState& draw, int width, int height) {
   PrimitiveList primitives;
   process_geometry(draw, 0, width, height, primitives);
-  Framebuffer fb(width, height, OutputFormat::exr, glm::dvec4(0.0));
+  Framebuffer fb(width, height, OutputFormat::exr, glm::dvec4(0.0), /*keep_depth=*/true);
   std::vector<DrawState> draws;
   draws.push_back(draw);
   render_tiles(bin_primitives(primitives, width, height), primitives, draws, fb, 1);
