@@ -78,6 +78,18 @@ Footprint footprint(const LaneLevels& level, const Lanes& s, const Lanes& t) {
 LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, unsigned lanes) {
   static_assert(std::endian::native == std::endian::little);
   const LaneInts ii = __builtin_convertvector(i, LaneInts), jj = __builtin_convertvector(j, LaneInts);
+#ifdef __AVX2__
+  // Every lane on one level (a 2D call; a cube quad inside one face), all
+  // sampled and none at the level's last bytes: one gather.
+  const Image8& l0 = *level[0];
+  if (lanes == 0xF && level[1] == &l0 && level[2] == &l0 && level[3] == &l0 && l0.pixels.size() < (1u << 30)) {
+    const LaneInts offset = (jj * l0.width + ii) * l0.channels;
+    const std::int32_t last = static_cast<std::int32_t>(l0.pixels.size()) - 4;
+    if (offset[0] <= last && offset[1] <= last && offset[2] <= last && offset[3] <= last) {
+      return (LaneInts)_mm_i32gather_epi32(reinterpret_cast<const int*>(l0.pixels.data()), (__m128i)offset, 1);
+    }
+  }
+#endif
   LaneInts words{};
   for (int k = 0; k < kLanes; ++k) {
     if ((lanes & (1u << k)) == 0) continue;
@@ -248,7 +260,7 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
 
 }  // namespace
 
-QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
+[[gnu::flatten]] QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
                                 unsigned lanes, TextureModel model) {
   LevelChoice c;
   choose_level(mips, lambda, 0, model, c);  // one lambda: every lane alike
@@ -261,7 +273,7 @@ QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord
   return filter_chosen(c, wrap, st, lanes, model);
 }
 
-QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx, const glm::dvec3& ddy,
+[[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx, const glm::dvec3& ddy,
                            unsigned lanes, TextureModel model) {
   const LaneFaces faces = select_faces(r);
   const LaneFaceAxes a = face_axes(faces, r[0], r[1], r[2]);
