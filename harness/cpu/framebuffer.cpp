@@ -22,13 +22,11 @@ float to_unorm8(double v) {
 
 using LaneFloats = float __attribute__((vector_size(kLanes * sizeof(float))));
 
-// to_unorm8 lane by lane: k / 255 computed as the table computes it.
+// to_unorm8 lane by lane: k / 255 computed as the table computes it, with
+// k = 255 for v >= 1 (255 / 255 is 1 exactly) and 0 for v <= 0 or NaN.
 LaneFloats to_unorm8(const Lanes& v) {
-  const LaneMask inside = (v > 0.0) & (v < 1.0);  // NaN: outside, 0
-  const LaneInts k = __builtin_convertvector(select(inside, v * 255.0 + 0.5, broadcast(0.0)), LaneInts);
-  const LaneFloats unorm = __builtin_convertvector(k, LaneFloats) / 255.0f;
-  const LaneFloats one = {1.0f, 1.0f, 1.0f, 1.0f};
-  return __builtin_convertvector(v >= 1.0, LaneInts) ? one : unorm;
+  const Lanes k = select(v >= 1.0, broadcast(255.0), select(v > 0.0, v * 255.0 + 0.5, broadcast(0.0)));
+  return __builtin_convertvector(__builtin_convertvector(k, LaneInts), LaneFloats) / 255.0f;
 }
 
 }  // namespace
@@ -60,8 +58,26 @@ void TileTarget::write_quad_color(int x, int y, unsigned fragments, const std::a
   const std::array<LaneFloats, kLanes> pixels = {
       __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
       __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
+  float* const quad = &color_[4 * offset(x, y)];
   for (int k = 0; k < kLanes; ++k) {
-    if (fragments & (1u << k)) std::memcpy(&color_[4 * offset(x + (k & 1), y + (k >> 1))], &pixels[k], sizeof(LaneFloats));
+    if (fragments & (1u << k)) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(LaneFloats));
+  }
+}
+
+Lanes TileTarget::quad_depth(int x, int y) const {
+  const double* quad = &depth_[offset(x, y)];
+  if (x + 1 < x1_ && y + 1 < y1_) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
+  Lanes d = broadcast(1.0);  // at the rectangle's odd right or top edge
+  for (int k = 0; k < kLanes; ++k) {
+    if (x + (k & 1) < x1_ && y + (k >> 1) < y1_) d[k] = quad[lane_offset(k)];
+  }
+  return d;
+}
+
+void TileTarget::set_quad_depth(int x, int y, unsigned fragments, const Lanes& depth) {
+  double* quad = &depth_[offset(x, y)];
+  for (int k = 0; k < kLanes; ++k) {
+    if (fragments & (1u << k)) quad[lane_offset(k)] = depth[k];
   }
 }
 

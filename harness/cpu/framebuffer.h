@@ -37,6 +37,12 @@ class TileTarget {
   // Window coordinates (x, y) inside the rectangle, y = 0 at the bottom.
   double& depth(int x, int y) { return depth_[offset(x, y)]; }
   double depth(int x, int y) const { return depth_[offset(x, y)]; }
+  // Fragment k of the 2x2 quad at even (x, y), relative to fragment 0.
+  std::size_t lane_offset(int k) const { return static_cast<std::size_t>(k & 1) + (k >> 1) * static_cast<std::size_t>(stride_); }
+  // The depths of the quad's fragments, lane k = fragment k (lanes outside
+  // the rectangle read 1); and the `fragments` (bit k) of them set to `depth`.
+  Lanes quad_depth(int x, int y) const;
+  void set_quad_depth(int x, int y, unsigned fragments, const Lanes& depth);
   // The fragments (bit k) of the 2x2 quad at even (x, y): fragment k's RGBA
   // is lane k of rgba (lanes.h).
   void write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba);

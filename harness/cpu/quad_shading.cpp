@@ -15,12 +15,8 @@ struct QuadInput {
 };
 
 // 17.3.4: the covered fragments whose depth is less than the stored one.
-unsigned depth_test(const QuadInput& q, TileTarget& target) {
-  unsigned passed = 0;
-  for (int k = 0; k < kLanes; ++k) {
-    if ((q.mask & (1u << k)) && q.depth[k] < target.depth(q.x + (k & 1), q.y + (k >> 1))) passed |= 1u << k;
-  }
-  return passed;
+unsigned depth_test(const QuadInput& q, const TileTarget& target) {
+  return q.mask & lane_bits(q.depth < target.quad_depth(q.x, q.y));
 }
 
 // The twin on the quad's four fragments with vertex weights `weights`;
@@ -32,9 +28,7 @@ void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const Qua
               draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, varyings.data());
   const glsl_quad::vec4 color = run_fragment_twin(draw, varyings, passed, textures);
   target.write_quad_color(q.x, q.y, passed, {color.x, color.y, color.z, color.w});
-  for (int k = 0; k < kLanes; ++k) {
-    if (passed & (1u << k)) target.depth(q.x + (k & 1), q.y + (k >> 1)) = q.depth[k];
-  }
+  target.set_quad_depth(q.x, q.y, passed, q.depth);
 }
 
 }  // namespace
