@@ -126,9 +126,11 @@ QuadColor blend(const LaneLevels& level, const Footprint& f, unsigned lanes) {
 }
 
 template <Wrap W, bool Weights8>
-QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes) {
+QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes, int channels) {
   const Footprint f = footprint<W, Weights8>(level, st[0], st[1]);
-  switch (level[0]->channels) {  // the same in every lane: one texture's levels or faces
+  // The level's channel count is the same in every lane (one texture's
+  // levels or faces); channels the caller does not read are not filtered.
+  switch (std::min(level[0]->channels, channels)) {
     case 0: return {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
     case 1: return blend<1>(level, f, lanes);
     case 2: return blend<2>(level, f, lanes);
@@ -139,13 +141,14 @@ QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes
 
 // texture_sampler.cpp's sample_bilinear, per lane.
 QuadColor sample_bilinear_quad(const LaneLevels& level, Wrap wrap, const QuadCoord2& st, unsigned lanes,
-                               TextureModel model) {
+                               TextureModel model, int channels) {
   const bool weights8 = model == TextureModel::filter_unorm8;
   if (wrap == Wrap::repeat) {
-    return weights8 ? bilinear<Wrap::repeat, true>(level, st, lanes) : bilinear<Wrap::repeat, false>(level, st, lanes);
+    return weights8 ? bilinear<Wrap::repeat, true>(level, st, lanes, channels)
+                    : bilinear<Wrap::repeat, false>(level, st, lanes, channels);
   }
-  return weights8 ? bilinear<Wrap::clamp_to_edge, true>(level, st, lanes)
-                  : bilinear<Wrap::clamp_to_edge, false>(level, st, lanes);
+  return weights8 ? bilinear<Wrap::clamp_to_edge, true>(level, st, lanes, channels)
+                  : bilinear<Wrap::clamp_to_edge, false>(level, st, lanes, channels);
 }
 
 // Each lane's choice among a chain's levels for its lambda (filter_levels):
@@ -174,10 +177,11 @@ void choose_level(const MipChain& mips, double lambda, int k, TextureModel model
 }
 
 // filter_levels then sample_mipmapped's rounding, per lane.
-QuadColor filter_chosen(const LevelChoice& c, Wrap wrap, const QuadCoord2& st, unsigned lanes, TextureModel model) {
-  QuadColor r = sample_bilinear_quad(c.fine, wrap, st, lanes, model);
+QuadColor filter_chosen(const LevelChoice& c, Wrap wrap, const QuadCoord2& st, unsigned lanes, TextureModel model,
+                        int channels) {
+  QuadColor r = sample_bilinear_quad(c.fine, wrap, st, lanes, model, channels);
   if (any(c.blended)) {
-    const QuadColor t2 = sample_bilinear_quad(c.coarse, wrap, st, lanes, model);
+    const QuadColor t2 = sample_bilinear_quad(c.coarse, wrap, st, lanes, model, channels);
     for (int i = 0; i < 4; ++i) r[i] = select(c.blended, (1.0 - c.frac) * r[i] + c.frac * t2[i], r[i]);
   }
   if (model == TextureModel::filter_unorm8) {  // round_unorm8: std::clamp(v, 0, 1), then k / 255
@@ -260,8 +264,8 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
 
 }  // namespace
 
-[[gnu::flatten]] QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
-                                unsigned lanes, TextureModel model) {
+[[gnu::flatten]] QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st,
+                                                  double lambda, unsigned lanes, TextureModel model, int channels) {
   LevelChoice c;
   choose_level(mips, lambda, 0, model, c);  // one lambda: every lane alike
   for (int k = 1; k < kLanes; ++k) {
@@ -270,11 +274,11 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
   }
   c.frac = broadcast(c.frac[0]);
   c.blended = c.blended[0] ? ~LaneMask{} : LaneMask{};
-  return filter_chosen(c, wrap, st, lanes, model);
+  return filter_chosen(c, wrap, st, lanes, model, channels);
 }
 
-[[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx, const glm::dvec3& ddy,
-                           unsigned lanes, TextureModel model) {
+[[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx,
+                                             const glm::dvec3& ddy, unsigned lanes, TextureModel model, int channels) {
   const LaneFaces faces = select_faces(r);
   const LaneFaceAxes a = face_axes(faces, r[0], r[1], r[2]);
   const LaneMask on_axis = a.ma == 0.0;  // the zero vector: the face's centre
@@ -291,7 +295,7 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
   } else {
     for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
   }
-  return filter_chosen(c, Wrap::clamp_to_edge, st, lanes, model);
+  return filter_chosen(c, Wrap::clamp_to_edge, st, lanes, model, channels);
 }
 
 }  // namespace sheen::cpu

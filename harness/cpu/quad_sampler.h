@@ -4,7 +4,10 @@
 // in the same order lane by lane, so each lane equals the scalar function's
 // result bit for bit (tests/unit/test_cpu_fast_paths.cpp checks it for every
 // model). texture_sampler.h is the one that reads like the spec; this is the
-// one the renderer runs. Lanes not in `lanes` (bit k) read zero.
+// one the renderer runs. Lanes not in `lanes` (bit k) read zero. Only the
+// first `channels` channels are filtered (the caller reads no others: a
+// twin's vec3(texture2D(...))); the rest are left as a texture without them
+// reads (G, B 0, A 1).
 #include <glm/glm.hpp>
 
 #include "assets/texture_data.h"
@@ -17,10 +20,11 @@ namespace sheen::cpu {
 // Lane k: sample_mipmapped(mips, wrap, (s[k], t[k]), lambda, model). One
 // level of detail for the quad, as a 2D call has.
 QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
-                                unsigned lanes, TextureModel model = TextureModel::exact);
+                                unsigned lanes, TextureModel model = TextureModel::exact, int channels = 4);
 
 // Lane k: sample_cube(mips, direction of lane k, ddx, ddy, model).
 QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& direction, const glm::dvec3& ddx,
-                           const glm::dvec3& ddy, unsigned lanes, TextureModel model = TextureModel::exact);
+                           const glm::dvec3& ddy, unsigned lanes, TextureModel model = TextureModel::exact,
+                           int channels = 4);
 
 }  // namespace sheen::cpu

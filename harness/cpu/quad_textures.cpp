@@ -36,7 +36,7 @@ unsigned QuadTextures::next_call_fragments() {
   return k + 1 < calls_ ? (kDerivativeFragments | shaded_) : shaded_;
 }
 
-QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st) {
+QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) {
   const unsigned fragments = next_call_fragments();
   const MipChain* mips = unit >= 0 && unit < 3 ? textures_->unit2d[static_cast<std::size_t>(unit)] : nullptr;
   if (mips == nullptr) fail("2D texture unit not bound");
@@ -44,14 +44,14 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st) {
   const Image8& level0 = mips->levels[0];
   const double lambda = filter_lambda({level0.width, level0.height}, ddx(st, derivative_scale_),
                                       ddy(st, derivative_scale_), model_);
-  return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_);
+  return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_, channels);
 }
 
-QuadColor QuadTextures::textureCube(int /*unit*/, const QuadCoord3& direction) {
+QuadColor QuadTextures::textureCube(int /*unit*/, const QuadCoord3& direction, int channels) {
   const unsigned fragments = next_call_fragments();
   if (textures_->cube == nullptr) fail("cube map unit not bound");  // the only cube unit
   const glm::dvec3 dx = ddx(direction, derivative_scale_), dy = ddy(direction, derivative_scale_);
-  return sample_cube_quad(*textures_->cube, direction, dx, dy, fragments, model_);
+  return sample_cube_quad(*textures_->cube, direction, dx, dy, fragments, model_, channels);
 }
 
 }  // namespace sheen::cpu

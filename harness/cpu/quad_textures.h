@@ -57,8 +57,10 @@ class QuadTextures {
   // After it: std::logic_error unless the twin made `calls` calls.
   void end_quad() const;
 
-  QuadColor texture2D(int unit, const QuadCoord2& st);
-  QuadColor textureCube(int unit, const QuadCoord3& direction);
+  // The first `channels` of RGBA filtered (quad_sampler.h); the caller
+  // reads no others.
+  QuadColor texture2D(int unit, const QuadCoord2& st, int channels = 4);
+  QuadColor textureCube(int unit, const QuadCoord3& direction, int channels = 4);
 
  private:
   // The fragments the next call samples; counts the call.

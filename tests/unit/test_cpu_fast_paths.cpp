@@ -462,6 +462,39 @@ TEST(CpuFastPaths, CubeQuadWithPerLaneLevelsEqualsScalarSample) {
   EXPECT_EQ(zeros, 1L * kQuads * 4 * 32);
 }
 
+// --- fewer channels asked: the same first channels, bit for bit.
+
+TEST(CpuFastPaths, QuadLookupsAskedForThreeChannelsFilterTheSameRgb) {
+  std::mt19937 rng(33);
+  const CubeMips cube = noise_cube_chain(16, rng);
+  MipChain chain;
+  for (int size = 16; size >= 1; size /= 2) chain.levels.push_back(noise_image(size, size, 4, rng));
+  std::uniform_real_distribution<double> component(-2.0, 2.0), step(-0.4, 0.4);
+  int compared = 0;
+  for (int n = 0; n < 300; ++n) {
+    std::array<glm::dvec3, 4> d;
+    for (glm::dvec3& v : d) v = {component(rng), component(rng), component(rng)};
+    const QuadCoord3 dir = to_quad(d);
+    const glm::dvec3 ddx{step(rng), step(rng), step(rng)}, ddy{step(rng), step(rng), step(rng)};
+    const double lambda = n % 3 == 0 ? -1.0 : 0.1 * (n % 50);
+    for (TextureModel model : {TextureModel::exact, TextureModel::filter_unorm8, TextureModel::lod_lower_bound,
+                               TextureModel::lod_upper_bound}) {
+      const QuadColor cube4 = sample_cube_quad(cube, dir, ddx, ddy, 0xF, model, 4);
+      const QuadColor cube3 = sample_cube_quad(cube, dir, ddx, ddy, 0xF, model, 3);
+      const QuadColor flat4 = sample_mipmapped_quad(chain, Wrap::repeat, {dir[0], dir[1]}, lambda, 0xF, model, 4);
+      const QuadColor flat3 = sample_mipmapped_quad(chain, Wrap::repeat, {dir[0], dir[1]}, lambda, 0xF, model, 3);
+      for (int c = 0; c < 3; ++c) {
+        for (int k = 0; k < 4; ++k) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(cube3[c][k]), std::bit_cast<std::uint64_t>(cube4[c][k])) << n;
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(flat3[c][k]), std::bit_cast<std::uint64_t>(flat4[c][k])) << n;
+          compared += 2;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 300 * 4 * 3 * 4 * 2);
+}
+
 // --- for_each_quad against testing every quad of the rectangle.
 
 struct Visited {

@@ -22,6 +22,7 @@ using real = Lanes;
 
 struct vec3;
 struct vec4;
+struct texel;
 
 struct vec2 {
   real x, y;
@@ -35,6 +36,7 @@ struct vec3 {
   vec3(double x_, double y_, double z_) : vec3(broadcast(x_), broadcast(y_), broadcast(z_)) {}
   vec3(const glm::dvec3& u) : vec3(u.x, u.y, u.z) {}  // a uniform
   explicit vec3(const vec4& v);
+  explicit vec3(const texel& t);
 };
 
 struct vec4 {
@@ -102,14 +104,31 @@ struct samplerCube {
   int unit;
 };
 
-// 8.7: texture lookups with implicit derivatives (quad_textures.h).
-inline vec4 texture2D(const sampler2D& s, const vec2& coord) {
-  const QuadColor c = s.textures->texture2D(s.unit, {coord.x, coord.y});
-  return {c[0], c[1], c[2], c[3]};
+// 8.7: texture lookups with implicit derivatives (quad_textures.h). The
+// result is filtered where the twin reads it, at once: as a vec3 only red,
+// green and blue are filtered (the unused alpha is what a GLSL compiler
+// leaves out too), as a vec4 all four. Read each result once.
+struct texel {
+  QuadTextures* textures;
+  int unit;
+  bool cube;
+  QuadCoord3 coord;  // (s, t, unused) for 2D
+
+  vec4 read(int channels) const {
+    const QuadColor c = cube ? textures->textureCube(unit, coord, channels)
+                             : textures->texture2D(unit, {coord[0], coord[1]}, channels);
+    return {c[0], c[1], c[2], c[3]};
+  }
+  operator vec4() const { return read(4); }
+};
+
+inline vec3::vec3(const texel& t) : vec3(t.read(3)) {}
+
+inline texel texture2D(const sampler2D& s, const vec2& coord) {
+  return {s.textures, s.unit, false, {coord.x, coord.y, broadcast(0.0)}};
 }
-inline vec4 textureCube(const samplerCube& s, const vec3& coord) {
-  const QuadColor c = s.textures->textureCube(s.unit, {coord.x, coord.y, coord.z});
-  return {c[0], c[1], c[2], c[3]};
+inline texel textureCube(const samplerCube& s, const vec3& coord) {
+  return {s.textures, s.unit, true, {coord.x, coord.y, coord.z}};
 }
 
 }  // namespace sheen::cpu::glsl_quad
