@@ -48,8 +48,7 @@ struct Footprint {
 };
 
 template <Wrap W, bool Weights8>
-Footprint footprint(const LaneLevels& level, const Lanes& s, const Lanes& t) {
-  const Lanes width = lane_widths(level), height = lane_heights(level);
+Footprint footprint(const Lanes& width, const Lanes& height, const Lanes& s, const Lanes& t) {
   Lanes u = s * width - 0.5, v = t * height - 0.5;
   Footprint f;
   f.valid = (abs(u) < kMaxTexelCoordinate) & (abs(v) < kMaxTexelCoordinate);
@@ -78,18 +77,6 @@ Footprint footprint(const LaneLevels& level, const Lanes& s, const Lanes& t) {
 LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, unsigned lanes) {
   static_assert(std::endian::native == std::endian::little);
   const LaneInts ii = __builtin_convertvector(i, LaneInts), jj = __builtin_convertvector(j, LaneInts);
-#ifdef __AVX2__
-  // Every lane on one level (a 2D call; a cube quad inside one face), all
-  // sampled and none at the level's last bytes: one gather.
-  const Image8& l0 = *level[0];
-  if (lanes == 0xF && level[1] == &l0 && level[2] == &l0 && level[3] == &l0 && l0.pixels.size() < (1u << 30)) {
-    const LaneInts offset = (jj * l0.width + ii) * l0.channels;
-    const std::int32_t last = static_cast<std::int32_t>(l0.pixels.size()) - 4;
-    if (offset[0] <= last && offset[1] <= last && offset[2] <= last && offset[3] <= last) {
-      return (LaneInts)_mm_i32gather_epi32(reinterpret_cast<const int*>(l0.pixels.data()), (__m128i)offset, 1);
-    }
-  }
-#endif
   LaneInts words{};
   for (int k = 0; k < kLanes; ++k) {
     if ((lanes & (1u << k)) == 0) continue;
@@ -106,15 +93,42 @@ LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, un
   return words;
 }
 
+// The four corners' words (00, 10, 01, 11) when every lane reads `level`
+// and is sampled: one AVX2 gather per corner. False where that does not
+// apply (no AVX2, a level's last bytes, a level of 2^30 bytes or more).
+bool gather_words(const Image8& level, const Footprint& f, std::array<LaneInts, 4>& words) {
+#ifdef __AVX2__
+  if (level.pixels.size() >= (std::size_t{1} << 30)) return false;
+  const std::int32_t row = level.width * level.channels;
+  const LaneInts row0 = __builtin_convertvector(f.j0, LaneInts) * row, row1 = __builtin_convertvector(f.j1, LaneInts) * row;
+  const LaneInts col0 = __builtin_convertvector(f.i0, LaneInts) * level.channels;
+  const LaneInts col1 = __builtin_convertvector(f.i1, LaneInts) * level.channels;
+  const std::array<LaneInts, 4> offset = {row0 + col0, row0 + col1, row1 + col0, row1 + col1};
+  const std::int32_t last = static_cast<std::int32_t>(level.pixels.size()) - 4;
+  const LaneInts past = (offset[0] > last) | (offset[1] > last) | (offset[2] > last) | (offset[3] > last);
+  if (!_mm_testz_si128((__m128i)past, (__m128i)past)) return false;
+  const int* base = reinterpret_cast<const int*>(level.pixels.data());
+  for (int n = 0; n < 4; ++n) words[n] = (LaneInts)_mm_i32gather_epi32(base, (__m128i)offset[n], 1);
+  return true;
+#else
+  (void)level, (void)f, (void)words;
+  return false;
+#endif
+}
+
 // Byte c of each lane's word, exactly converted (as k -> double).
 Lanes channel(const LaneInts& words, int c) { return __builtin_convertvector((words >> (8 * c)) & 0xFF, Lanes); }
 
 // The lanes' weighted sums, channel by channel, as texture_sampler.cpp's
 // blend; table 15.1: missing G, B read 0, A reads 1; invalid lanes read 0.
 template <int Channels>
-QuadColor blend(const LaneLevels& level, const Footprint& f, unsigned lanes) {
-  const LaneInts t00 = texel_words(level, f.i0, f.j0, lanes), t10 = texel_words(level, f.i1, f.j0, lanes);
-  const LaneInts t01 = texel_words(level, f.i0, f.j1, lanes), t11 = texel_words(level, f.i1, f.j1, lanes);
+QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes) {
+  std::array<LaneInts, 4> words;
+  if (!(one_level && lanes == 0xF && gather_words(*level[0], f, words))) {
+    words = {texel_words(level, f.i0, f.j0, lanes), texel_words(level, f.i1, f.j0, lanes),
+             texel_words(level, f.i0, f.j1, lanes), texel_words(level, f.i1, f.j1, lanes)};
+  }
+  const auto& [t00, t10, t01, t11] = words;
   QuadColor r = {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
   for (int c = 0; c < Channels; ++c) {
     r[c] = (f.weight[0] * channel(t00, c) + f.weight[1] * channel(t10, c) + f.weight[2] * channel(t01, c) +
@@ -127,15 +141,19 @@ QuadColor blend(const LaneLevels& level, const Footprint& f, unsigned lanes) {
 
 template <Wrap W, bool Weights8>
 QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes, int channels) {
-  const Footprint f = footprint<W, Weights8>(level, st[0], st[1]);
+  // Every lane on one level: a 2D call at one level of detail, a cube quad inside one face.
+  const bool one_level = level[1] == level[0] && level[2] == level[0] && level[3] == level[0];
+  const Lanes width = one_level ? broadcast(level[0]->width) : lane_widths(level);
+  const Lanes height = one_level ? broadcast(level[0]->height) : lane_heights(level);
+  const Footprint f = footprint<W, Weights8>(width, height, st[0], st[1]);
   // The level's channel count is the same in every lane (one texture's
   // levels or faces); channels the caller does not read are not filtered.
   switch (std::min(level[0]->channels, channels)) {
     case 0: return {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
-    case 1: return blend<1>(level, f, lanes);
-    case 2: return blend<2>(level, f, lanes);
-    case 3: return blend<3>(level, f, lanes);
-    default: return blend<4>(level, f, lanes);
+    case 1: return blend<1>(level, one_level, f, lanes);
+    case 2: return blend<2>(level, one_level, f, lanes);
+    case 3: return blend<3>(level, one_level, f, lanes);
+    default: return blend<4>(level, one_level, f, lanes);
   }
 }
 
