@@ -5,6 +5,7 @@
 // exact edge functions (a = e_0 / area2, ...); they are the plane values, so
 // a helper fragment outside the triangle gets the extrapolated ones.
 #include <array>
+#include <bit>
 #include <cstdint>
 
 #include "cpu/lanes.h"
@@ -32,10 +33,15 @@ inline QuadWeights perspective_weights(const RasterTriangle& t, const QuadWeight
   return {p0 / sum, p1 / sum, p2 / sum};
 }
 
-// out[i] = sum of weight_k * vertex_k[i], for i < count.
+// out[i] = sum of weight_k * vertex_k[i], for the i < count whose bit is set
+// in `read` (the varyings the fragment twin reads); the others are left as
+// they are.
 inline void interpolate(const QuadWeights& weight, const double* v0, const double* v1, const double* v2,
-                        int count, Lanes* out) {
-  for (int i = 0; i < count; ++i) out[i] = weight[0] * v0[i] + weight[1] * v1[i] + weight[2] * v2[i];
+                        int count, unsigned read, Lanes* out) {
+  for (unsigned m = read & ((1u << count) - 1); m != 0; m &= m - 1) {
+    const int i = std::countr_zero(m);
+    out[i] = weight[0] * v0[i] + weight[1] * v1[i] + weight[2] * v2[i];
+  }
 }
 
 }  // namespace sheen::cpu

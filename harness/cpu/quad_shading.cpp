@@ -23,9 +23,10 @@ unsigned depth_test(const QuadInput& q, const TileTarget& target) {
 // colour and depth of the `passed` ones written.
 void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const QuadWeights& weights, TileTarget& target,
            QuadTextures& textures) {
-  QuadVaryings varyings;
+  QuadVaryings varyings{};  // the ones the twin does not read stay 0
   interpolate(weights, draw.vertices[q.id[0]].varyings.data(), draw.vertices[q.id[1]].varyings.data(),
-              draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, varyings.data());
+              draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, draw.fragment->varyings,
+              varyings.data());
   const glsl_quad::vec4 color = run_fragment_twin(draw, varyings, passed, textures);
   target.write_quad_color(q.x, q.y, passed, {color.x, color.y, color.z, color.w});
   target.set_quad_depth(q.x, q.y, passed, q.depth);

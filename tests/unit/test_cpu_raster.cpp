@@ -197,7 +197,7 @@ glsl_quad::vec4 varying_frag(const QuadVaryings& v, const DrawUniforms&, const T
 }
 const VertexTwin kClipVert = {"clip.vert", clip_attribute_vert, 0};
 const VertexTwin kEyeVert = {"eye.vert", eye_attribute_vert, 1};
-const FragmentTwin kVaryingFrag = {"varying.frag", varying_frag, 0, 0};
+const FragmentTwin kVaryingFrag = {"varying.frag", varying_frag, 0, 0, 0x1u};
 
 Framebuffer render(DrawState& draw, int width, int height) {
   PrimitiveList primitives;

@@ -12,6 +12,6 @@ vec4 frag_main(const QuadVaryings&, const DrawUniforms&, const TwinVariant&, Qua
 
 }  // namespace
 
-const FragmentTwin kRed00 = {"00_red.frag", frag_main, 0, 0};
+const FragmentTwin kRed00 = {"00_red.frag", frag_main, 0, 0, 0};
 
 }  // namespace sheen::cpu

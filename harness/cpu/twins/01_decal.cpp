@@ -16,6 +16,6 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms&, const TwinVari
 
 }  // namespace
 
-const FragmentTwin kDecal01 = {"01_decal.frag", frag_main, unit_bit(kDecalUnit), 1};
+const FragmentTwin kDecal01 = {"01_decal.frag", frag_main, unit_bit(kDecalUnit), 1, kTexCoordVaryings};
 
 }  // namespace sheen::cpu

@@ -20,6 +20,6 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 
 }  // namespace
 
-const FragmentTwin kDiffuse02 = {"02_diffuse.frag", frag_main, 0, 0};
+const FragmentTwin kDiffuse02 = {"02_diffuse.frag", frag_main, 0, 0, kLightDirectionVaryings};
 
 }  // namespace sheen::cpu

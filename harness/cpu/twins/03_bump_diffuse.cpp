@@ -23,6 +23,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 
 }  // namespace
 
-const FragmentTwin kBumpDiffuse03 = {"03_bump_diffuse.frag", frag_main, unit_bit(kNormalMapUnit), 1};
+const FragmentTwin kBumpDiffuse03 = {"03_bump_diffuse.frag", frag_main, unit_bit(kNormalMapUnit), 1,
+                                     kTexCoordVaryings | kLightDirectionVaryings};
 
 }  // namespace sheen::cpu

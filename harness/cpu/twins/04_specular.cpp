@@ -21,6 +21,6 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 
 }  // namespace
 
-const FragmentTwin kSpecular04 = {"04_specular.frag", frag_main, 0, 0};
+const FragmentTwin kSpecular04 = {"04_specular.frag", frag_main, 0, 0, kHalfAngleInputVaryings};
 
 }  // namespace sheen::cpu

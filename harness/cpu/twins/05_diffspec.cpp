@@ -22,6 +22,6 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 
 }  // namespace
 
-const FragmentTwin kDiffspec05 = {"05_diffspec.frag", frag_main, 0, 0};
+const FragmentTwin kDiffspec05 = {"05_diffspec.frag", frag_main, 0, 0, kHalfAngleInputVaryings};
 
 }  // namespace sheen::cpu

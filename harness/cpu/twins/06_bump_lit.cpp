@@ -33,6 +33,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 }  // namespace
 
 const FragmentTwin kBumpLit06 = {"06_bump_lit.frag", frag_main,
-                                 unit_bit(kNormalMapUnit) | unit_bit(kDecalUnit), 2};
+                                 unit_bit(kNormalMapUnit) | unit_bit(kDecalUnit), 2,
+                                 kTexCoordVaryings | kHalfAngleInputVaryings};
 
 }  // namespace sheen::cpu

@@ -21,6 +21,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 
 }  // namespace
 
-const FragmentTwin kReflection07 = {"07_reflection.frag", frag_main, unit_bit(kEnvmapUnit), 1};
+const FragmentTwin kReflection07 = {"07_reflection.frag", frag_main, unit_bit(kEnvmapUnit), 1,
+                                    kEyeDirectionVaryings | kSurfaceFrameVaryings};
 
 }  // namespace sheen::cpu

@@ -23,6 +23,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 }  // namespace
 
 const FragmentTwin kBumpReflection08 = {"08_bump_reflection.frag", frag_main,
-                                        unit_bit(kEnvmapUnit) | unit_bit(kNormalMapUnit), 2};
+                                        unit_bit(kEnvmapUnit) | unit_bit(kNormalMapUnit), 2,
+                                        kTexCoordVaryings | kEyeDirectionVaryings | kSurfaceFrameVaryings};
 
 }  // namespace sheen::cpu

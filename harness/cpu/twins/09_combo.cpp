@@ -31,6 +31,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 }  // namespace
 
 const FragmentTwin kCombo09 = {"09_combo.frag", frag_main,
-                               unit_bit(kNormalMapUnit) | unit_bit(kEnvmapUnit), 2};
+                               unit_bit(kNormalMapUnit) | unit_bit(kEnvmapUnit), 2,
+                               kTexCoordVaryings | kHalfAngleInputVaryings | kEyeDirectionVaryings | kSurfaceFrameVaryings};
 
 }  // namespace sheen::cpu

@@ -27,6 +27,6 @@ glsl_quad::vec4 backdrop_frag(const QuadVaryings& varyings, const DrawUniforms&,
 }  // namespace
 
 const VertexTwin kBackdropVert = {"backdrop.vert (internal)", backdrop_vert, 3};
-const FragmentTwin kBackdropFrag = {"backdrop.frag (internal)", backdrop_frag, unit_bit(kEnvmapUnit), 1};
+const FragmentTwin kBackdropFrag = {"backdrop.frag (internal)", backdrop_frag, unit_bit(kEnvmapUnit), 1, 0x7u};
 
 }  // namespace sheen::cpu

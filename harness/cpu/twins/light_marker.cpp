@@ -23,6 +23,6 @@ glsl_quad::vec4 marker_frag(const QuadVaryings&, const DrawUniforms& u, const Tw
 }  // namespace
 
 const VertexTwin kMarkerVert = {"light_marker.vert (internal)", marker_vert, 0};
-const FragmentTwin kMarkerFrag = {"light_marker.frag (internal)", marker_frag, 0, 0};
+const FragmentTwin kMarkerFrag = {"light_marker.frag (internal)", marker_frag, 0, 0, 0};
 
 }  // namespace sheen::cpu

@@ -26,6 +26,15 @@ struct TorusQuadVaryings {
 };
 
 inline constexpr int kTorusVaryingCount = 20;
+
+// The fields' varyings, for FragmentTwin::varyings.
+inline constexpr unsigned kTexCoordVaryings = 0x3u;              // normalMapTexCoord
+inline constexpr unsigned kLightDirectionVaryings = 0x7u << 2;   // lightDirection
+inline constexpr unsigned kHalfAngleVaryings = 0x7u << 5;        // halfAngle
+inline constexpr unsigned kEyeDirectionVaryings = 0x7u << 8;     // eyeDirection
+inline constexpr unsigned kSurfaceFrameVaryings = 0x1FFu << 11;  // c0, c1, c2
+// What fragmentHalfAngle reads, in any HalfAngleMode.
+inline constexpr unsigned kHalfAngleInputVaryings = kLightDirectionVaryings | kHalfAngleVaryings | kEyeDirectionVaryings;
 static_assert(kTorusVaryingCount <= kMaxVaryings);
 
 void store_varyings(const TorusVaryings& v, double* out);

@@ -78,6 +78,9 @@ struct FragmentTwin {
   FragmentShaderFn run;
   unsigned samplers;   // bit u: reads texture unit u
   int texture_calls;   // per run, the same in every run (uniform control flow)
+  // Bit i: the twin (in any TwinVariant) reads varying i. Only these are
+  // interpolated (the others read 0), as a GLSL compiler drops the unused.
+  unsigned varyings;
 };
 
 inline constexpr unsigned unit_bit(int unit) { return 1u << unit; }
