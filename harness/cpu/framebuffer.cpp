@@ -5,26 +5,13 @@
 namespace sheen::cpu {
 namespace {
 
-// k / 255 as to_float() reads byte k.
-struct Unorm8Table {
-  std::array<float, 256> value{};
-  Unorm8Table() {
-    for (int k = 0; k < 256; ++k) value[k] = static_cast<float>(k) / 255.0f;
-  }
-};
-const Unorm8Table kUnorm8;
-
-float to_unorm8(double v) {
-  if (!(v > 0.0)) return 0.0f;  // also NaN
-  if (v >= 1.0) return 1.0f;
-  return kUnorm8.value[static_cast<int>(v * 255.0 + 0.5)];  // floor: the value is positive
-}
-
 using LaneFloats = float __attribute__((vector_size(kLanes * sizeof(float))));
 
-// to_unorm8 lane by lane: k / 255 computed as the table computes it, with
-// k = 255 for v >= 1 (255 / 255 is 1 exactly) and 0 for v <= 0 or NaN.
-LaneFloats to_unorm8(const Lanes& v) {
+// An RGBA8 target's k / 255 (as to_float() reads byte k), k = v * 255
+// rounded to nearest, 255 for v >= 1 (255 / 255 is 1 exactly), 0 for v <= 0
+// or NaN; an RGBA32F target's float. Lane by lane.
+LaneFloats stored_lanes(OutputFormat format, const Lanes& v) {
+  if (format != OutputFormat::png) return __builtin_convertvector(v, LaneFloats);
   const Lanes k = select(v >= 1.0, broadcast(255.0), select(v > 0.0, v * 255.0 + 0.5, broadcast(0.0)));
   return __builtin_convertvector(__builtin_convertvector(k, LaneInts), LaneFloats) / 255.0f;
 }
@@ -32,9 +19,8 @@ LaneFloats to_unorm8(const Lanes& v) {
 }  // namespace
 
 glm::vec4 stored_color(OutputFormat format, const glm::dvec4& color) {
-  glm::vec4 c;
-  for (int k = 0; k < 4; ++k) c[k] = format == OutputFormat::png ? to_unorm8(color[k]) : static_cast<float>(color[k]);
-  return c;
+  const LaneFloats c = stored_lanes(format, Lanes{color.r, color.g, color.b, color.a});  // one lane per channel
+  return {c[0], c[1], c[2], c[3]};
 }
 
 void TileTarget::begin(OutputFormat format, int x0, int y0, int x1, int y1, const glm::vec4& clear) {
@@ -49,7 +35,7 @@ void TileTarget::begin(OutputFormat format, int x0, int y0, int x1, int y1, cons
 
 void TileTarget::write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba) {
   std::array<LaneFloats, 4> c;
-  for (int i = 0; i < 4; ++i) c[i] = format_ == OutputFormat::png ? to_unorm8(rgba[i]) : __builtin_convertvector(rgba[i], LaneFloats);
+  for (int i = 0; i < 4; ++i) c[i] = stored_lanes(format_, rgba[i]);
   // Transposed: lane k's RGBA together, one store per pixel.
   const LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
   const LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
