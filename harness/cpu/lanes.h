@@ -27,8 +27,7 @@ inline Lanes broadcast(double v) { return Lanes{v, v, v, v}; }
 // Per lane: m ? a : b.
 inline Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
 
-// f applied lane by lane (library functions: sqrt is correctly rounded in
-// any width; pow and log2 have no vector form here).
+// f applied lane by lane (a library function with no vector form here).
 template <class F>
 Lanes each_lane(const Lanes& x, F&& f) {
   return Lanes{f(x[0]), f(x[1]), f(x[2]), f(x[3])};
@@ -58,6 +57,6 @@ inline unsigned lane_bits(LaneMask m) {
   return (m[0] ? 1u : 0u) | (m[1] ? 2u : 0u) | (m[2] ? 4u : 0u) | (m[3] ? 8u : 0u);
 #endif
 }
-inline bool any(LaneMask m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+inline bool any(LaneMask m) { return lane_bits(m) != 0; }
 
 }  // namespace sheen::cpu

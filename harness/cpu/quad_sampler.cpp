@@ -10,9 +10,6 @@
 namespace sheen::cpu {
 namespace {
 
-constexpr double kByte = 1.0 / 255.0;
-constexpr double kMaxTexelCoordinate = 4503599627370496.0;  // 2^52, as texture_sampler.cpp
-
 // The level each lane reads (cube faces and mip levels may differ per lane).
 using LaneLevels = std::array<const Image8*, kLanes>;
 
@@ -24,7 +21,9 @@ Lanes lane_heights(const LaneLevels& level) {
                double(level[3]->height)};
 }
 
+// weight8 per lane.
 Lanes weight8(const Lanes& x) { return floor(x * 256.0 + 0.5) / 256.0; }
+using cpu::weight8;  // and the scalar one (texture_sampler.h)
 
 // Texel index of integral x for REPEAT: x - size floor(x / size), which is x
 // itself for 0 <= x < size (texture_sampler.cpp's repeat_index), and 0 where
@@ -188,7 +187,7 @@ void choose_level(const MipChain& mips, double lambda, int k, TextureModel model
   }
   const double d1 = std::floor(lambda);
   const double f = lambda - d1;
-  c.frac[k] = model == TextureModel::filter_unorm8 ? std::floor(f * 256.0 + 0.5) / 256.0 : f;
+  c.frac[k] = model == TextureModel::filter_unorm8 ? weight8(f) : f;
   c.blended[k] = -1;
   c.fine[k] = &mips.levels[static_cast<std::size_t>(d1)];
   c.coarse[k] = &mips.levels[static_cast<std::size_t>(d1) + 1];

@@ -38,7 +38,8 @@ unsigned QuadTextures::next_call_fragments() {
 
 QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) {
   const unsigned fragments = next_call_fragments();
-  const MipChain* mips = unit >= 0 && unit < 3 ? textures_->unit2d[static_cast<std::size_t>(unit)] : nullptr;
+  const auto u = static_cast<std::size_t>(unit);
+  const MipChain* mips = u < textures_->unit2d.size() ? textures_->unit2d[u] : nullptr;
   if (mips == nullptr) fail("2D texture unit not bound");
   // One level of detail serves the four fragments.
   const Image8& level0 = mips->levels[0];

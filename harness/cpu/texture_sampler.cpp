@@ -8,17 +8,12 @@
 namespace sheen::cpu {
 namespace {
 
-constexpr double kByte = 1.0 / 255.0;
-
 // floor(x) without a libm call (the baseline x86-64 target has no SSE4.1
 // round instruction); exact for |x| < 2^52, which sample_bilinear ensures.
 double floor_of(double x) {
   const double t = static_cast<double>(static_cast<std::int64_t>(x));
   return t > x ? t - 1.0 : t;
 }
-
-// Beyond 2^52 texels a double has no fraction left: wrapping is meaningless.
-constexpr double kMaxTexelCoordinate = 4503599627370496.0;
 
 // floor(x) mod size for REPEAT; x is an integral double. For 0 <= x < size
 // (most lookups) x / size < 1, so the general x - size * floor(x / size) is
@@ -36,9 +31,6 @@ int clamp_index(std::int64_t n, int size) { return static_cast<int>(std::clamp<s
 glm::dvec2 level_size(const Image8& level) {
   return {static_cast<double>(level.width), static_cast<double>(level.height)};
 }
-
-// x in [0, 1] rounded to the nearest multiple of 1/256: an 8-bit filter weight.
-double weight8(double x) { return floor_of(x * 256.0 + 0.5) / 256.0; }
 
 // Each channel rounded to the nearest k/255, as a unorm8 filter result.
 glm::dvec4 round_unorm8(const glm::dvec4& v) {
@@ -146,6 +138,8 @@ glm::dvec4 filter_levels(const MipChain& mips, Wrap wrap, const glm::dvec2& st, 
 }
 
 }  // namespace
+
+double weight8(double x) { return floor_of(x * 256.0 + 0.5) / 256.0; }
 
 glm::dvec4 fetch_texel(const Image8& level, int i, int j) {
   const std::uint8_t* p = &level.pixels[level.index(i, j)];

@@ -17,6 +17,16 @@ namespace sheen::cpu {
 
 enum class Wrap { repeat, clamp_to_edge };
 
+// A texel byte k reads k * kByte (k / 255).
+inline constexpr double kByte = 1.0 / 255.0;
+// Beyond 2^52 texels a double has no fraction left: wrapping is meaningless,
+// and a lookup that far out reads 0.
+inline constexpr double kMaxTexelCoordinate = 4503599627370496.0;
+
+// x in [0, 1] rounded to the nearest multiple of 1/256: an 8-bit filter
+// weight (TextureModel::filter_unorm8).
+double weight8(double x);
+
 // Texel (i, j) of `level`, i = column, j = row (row 0 = t = 0), already wrapped.
 glm::dvec4 fetch_texel(const Image8& level, int i, int j);
 

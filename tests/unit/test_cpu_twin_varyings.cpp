@@ -13,6 +13,7 @@
 #include "cpu/twins/twin_registry.h"
 #include "cpu/twins/twins.h"
 #include "cpu/twins/variant_space.h"
+#include "grade/submission_files.h"
 #include "scene/scene.h"
 #include "scene/scene_frame.h"
 
@@ -62,12 +63,9 @@ TEST(CpuTwinVaryings, TwinsReadOnlyTheVaryingsTheyDeclare) {
   DrawUniforms uniforms;
   uniforms.frame = &frame;
 
-  const char* const files[] = {"00_red.frag",      "01_decal.frag",       "02_diffuse.frag",
-                               "03_bump_diffuse.frag", "04_specular.frag", "05_diffspec.frag",
-                               "06_bump_lit.frag", "07_reflection.frag", "08_bump_reflection.frag",
-                               "09_combo.frag"};
+  const auto& files = fragment_file_names();
   int runs = 0;
-  for (int task = 0; task < 10; ++task) {
+  for (int task = 0; task < kTaskCount; ++task) {
     const FragmentTwin* twin = find_fragment_twin(files[task]);
     ASSERT_NE(twin, nullptr) << files[task];
     for (const TwinVariant& variant : task_variants(task)) {

@@ -84,13 +84,9 @@ inline vec3 reflect(const vec3& I, const vec3& N) { return I - N * dot(N, I) * 2
 
 // 8.3: max(x, y) returns y if x < y, otherwise x.
 inline real max(const real& x, double y) { return select(x < y, broadcast(y), x); }
-inline real pow(const real& x, double y) {
-  return each_lane(x, [y](double v) { return std::pow(v, y); });
-}
 
 // Per lane: condition ? a : b (GLSL's ?: where the condition may differ
 // between the fragments of a quad).
-inline real choose(LaneMask condition, const real& a, double b) { return select(condition, a, broadcast(b)); }
 inline vec3 choose(LaneMask condition, const vec3& a, const vec3& b) {
   return {select(condition, a.x, b.x), select(condition, a.y, b.y), select(condition, a.z, b.z)};
 }
