@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "cpu/texture_sampler.h"  // kByte
+
 namespace sheen::cpu {
 namespace {
 
@@ -9,11 +11,13 @@ using LaneFloats = float __attribute__((vector_size(kLanes * sizeof(float))));
 
 // An RGBA8 target's k / 255 (as to_float() reads byte k), k = v * 255
 // rounded to nearest, 255 for v >= 1 (255 / 255 is 1 exactly), 0 for v <= 0
-// or NaN; an RGBA32F target's float. Lane by lane.
+// or NaN; an RGBA32F target's float. Lane by lane. float(k * (1.0 / 255.0))
+// is the float k / 255.0f for every k in 0..255 (tested exhaustively), without
+// a division.
 LaneFloats stored_lanes(OutputFormat format, const Lanes& v) {
   if (format != OutputFormat::png) return __builtin_convertvector(v, LaneFloats);
-  const Lanes k = select(v >= 1.0, broadcast(255.0), select(v > 0.0, v * 255.0 + 0.5, broadcast(0.0)));
-  return __builtin_convertvector(__builtin_convertvector(k, LaneInts), LaneFloats) / 255.0f;
+  const Lanes k = floor(select(v >= 1.0, broadcast(255.0), select(v > 0.0, v * 255.0 + 0.5, broadcast(0.0))));
+  return __builtin_convertvector(k * kByte, LaneFloats);
 }
 
 }  // namespace

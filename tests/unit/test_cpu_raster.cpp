@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -277,6 +279,22 @@ TEST(CpuInterpolate, TiltedQuadIsPerspectiveCorrect) {
   }
   EXPECT_GT(checked, 200);
   EXPECT_GT(worst_affine, 0.1);  // the test would see an affine interpolation
+}
+
+// An RGBA8 target stores byte k as the float k / 255.0f (what to_float()
+// reads back), for every k, and rounds v * 255 to nearest.
+TEST(CpuFramebuffer, Rgba8TargetStoresEveryByteAsItsFloat) {
+  for (int k = 0; k < 256; ++k) {
+    const float expected = static_cast<float>(k) / 255.0f;
+    for (double v : {k / 255.0, (k - 0.49) / 255.0, (k + 0.49) / 255.0}) {
+      if (v < 0.0 || v > 1.0) continue;
+      const glm::vec4 c = stored_color(OutputFormat::png, glm::dvec4(v, v, v, v));
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(c.r), std::bit_cast<std::uint32_t>(expected)) << k << " " << v;
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(c.a), std::bit_cast<std::uint32_t>(expected)) << k << " " << v;
+    }
+  }
+  const glm::vec4 edges = stored_color(OutputFormat::png, glm::dvec4(-1.0, 2.0, std::nan(""), 0.6 / 255.0));
+  EXPECT_EQ(edges, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f / 255.0f));  // clamped, NaN to 0, rounded up
 }
 
 }  // namespace
