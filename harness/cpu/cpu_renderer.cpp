@@ -40,6 +40,10 @@ ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptio
   std::vector<cpu::DrawState> draws = cpu::make_draws(scene, frame, assets, options.variant);
 
   cpu::PrimitiveList primitives;
+  std::size_t triangles = 0;
+  for (const cpu::DrawState& d : draws) triangles += d.triangles.size();
+  primitives.triangles.reserve(triangles);  // clipping may add a few
+  primitives.order.reserve(triangles);
   for (std::size_t i = 0; i < draws.size(); ++i) {
     cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives);
   }

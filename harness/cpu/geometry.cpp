@@ -5,11 +5,19 @@
 namespace sheen::cpu {
 namespace {
 
-void emit(const DrawState& draw, const std::array<std::uint32_t, 3>& id, std::uint32_t draw_id, int width,
-          int height, PrimitiveList& out) {
-  std::array<WindowVertex, 3> w;
-  for (int i = 0; i < 3; ++i) w[i] = to_window(draw.vertices[id[i]].clip, width, height);
-  std::optional<RasterTriangle> t = setup_triangle(w, id, width, height);
+// The window coordinates of draw.vertices (same index), each computed once: a
+// torus vertex is shared by six triangles.
+struct WindowVertices {
+  int width = 0, height = 0;
+  std::vector<WindowVertex> v;
+
+  void add(const ShadedVertex& s) { v.push_back(to_window(s.clip, width, height)); }
+};
+
+void emit(const std::array<std::uint32_t, 3>& id, std::uint32_t draw_id, const WindowVertices& window,
+          PrimitiveList& out) {
+  const std::array<WindowVertex, 3> w = {window.v[id[0]], window.v[id[1]], window.v[id[2]]};
+  std::optional<RasterTriangle> t = setup_triangle(w, id, window.width, window.height);
   if (!t) return;
   t->draw = draw_id;
   out.add(*t);
@@ -50,20 +58,24 @@ void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int hei
     }
     return;
   }
+  // A vertex outside the clip volume gets window coordinates too; only the
+  // triangles wholly inside (clip_triangle) read them.
+  WindowVertices window{width, height, {}};
+  window.v.reserve(draw.vertices.size());
+  for (const ShadedVertex& v : draw.vertices) window.add(v);
   std::vector<ShadedVertex> polygon;
   for (const auto& tri : draw.triangles) {
     const ClipOutcome outcome = clip_triangle(draw.vertices[tri[0]], draw.vertices[tri[1]],
                                               draw.vertices[tri[2]], draw.vertex->varying_count, polygon);
     if (outcome == ClipOutcome::outside) continue;
     if (outcome == ClipOutcome::inside) {
-      emit(draw, tri, draw_id, width, height, out);
+      emit(tri, draw_id, window, out);
       continue;
     }
     const auto first = static_cast<std::uint32_t>(draw.vertices.size());
     draw.vertices.insert(draw.vertices.end(), polygon.begin(), polygon.end());
-    for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) {
-      emit(draw, {first, first + i, first + i + 1}, draw_id, width, height, out);
-    }
+    for (const ShadedVertex& v : polygon) window.add(v);
+    for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) emit({first, first + i, first + i + 1}, draw_id, window, out);
   }
 }
 
