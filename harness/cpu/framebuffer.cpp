@@ -73,7 +73,7 @@ void TileTarget::set_quad_depth(int x, int y, unsigned fragments, const Lanes& d
 
 Framebuffer::Framebuffer(int width, int height, OutputFormat format, const glm::dvec4& clear_color, bool keep_depth)
     : format_(format),
-      image_(width, height, 4),
+      image_(width, height, 4, kNoFill),  // the tiles store every pixel
       clear_pixel_(stored_color(format, clear_color)),
       depth_(keep_depth ? static_cast<std::size_t>(width) * height : 0, 1.0) {}
 

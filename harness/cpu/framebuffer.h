@@ -64,7 +64,9 @@ class TileTarget {
 
 class Framebuffer {
  public:
-  // keep_depth: also keep each tile's final depth (tests read it).
+  // keep_depth: also keep each tile's final depth (tests read it). The
+  // picture is not cleared: each of its pixels is unset until its tile is
+  // stored (render_tiles stores every tile).
   Framebuffer(int width, int height, OutputFormat format, const glm::dvec4& clear_color, bool keep_depth = false);
 
   int width() const { return image_.width; }

@@ -404,7 +404,7 @@ TEST(ImageIo, ToImage8RoundsClampsAndSendsNanToZero) {
   ImageF image(6, 1, 1);
   image.pixels = {-0.5f, 0.5f / 255.0f - 1e-4f, 0.5f / 255.0f + 1e-4f, 0.5f, 2.0f, std::nanf("")};
   Image8 bytes = to_image8(image);
-  EXPECT_EQ(bytes.pixels, (std::vector<std::uint8_t>{0, 0, 1, 128, 255, 0}));
+  EXPECT_EQ(bytes.pixels, (PixelVector<std::uint8_t>{0, 0, 1, 128, 255, 0}));
   Image8 all(256, 1, 1);
   for (int i = 0; i < 256; ++i) all.pixels[i] = static_cast<std::uint8_t>(i);
   ImageF f = to_float(all);
