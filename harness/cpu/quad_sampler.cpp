@@ -255,6 +255,31 @@ QuadCoord2 face_coord_derivative(const LaneFaceAxes& a, const LaneFaceAxes& d) {
   return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
 }
 
+// True only if every lane's lambda is 0. With r = sc / ma (|r| <= 1),
+// |ds| = |dsc - r dma| / (2 |ma|) <= (|dsc| + |dma|) / (2 |ma|), likewise
+// |dt|: so S = w (|dsc| + |dma|) and T = h (|dtc| + |dma|) bound 2 |ma| |ds| w
+// and 2 |ma| |dt| h, and lod_argument's value is at most max(S^2 + T^2) /
+// (4 ma^2) over x and y (rho^2: exact, filter_unorm8), or (max S + max T) /
+// (2 |ma|) (the bound models, whose value is at most m_u + m_v). The factor
+// 0.999 covers the rounding of the sampler's arithmetic and of the bound
+// (relative errors below 1e-14); ma^2 far from underflow keeps that true.
+// NaN and infinity fail the test.
+bool magnified_by_bound(const LaneFaceAxes& a, const LaneFaceAxes& dx, const LaneFaceAxes& dy, const Lanes& width,
+                        const Lanes& height, TextureModel model) {
+  const Lanes sx = width * (abs(dx.sc) + abs(dx.ma)), tx = height * (abs(dx.tc) + abs(dx.ma));
+  const Lanes sy = width * (abs(dy.sc) + abs(dy.ma)), ty = height * (abs(dy.tc) + abs(dy.ma));
+  auto max = [](const Lanes& p, const Lanes& q) { return select(p < q, q, p); };
+  Lanes bound;  // of 4 ma^2 value (of its square for the bound models)
+  if (model == TextureModel::lod_lower_bound || model == TextureModel::lod_upper_bound) {
+    const Lanes sum = max(sx, sy) + max(tx, ty);
+    bound = sum * sum;
+  } else {
+    bound = max(sx * sx + tx * tx, sy * sy + ty * ty);
+  }
+  const Lanes ma2 = a.ma * a.ma;
+  return lane_bits((bound < 0.999 * (4.0 * ma2)) & (ma2 > 0x1p-900)) == 0xF;
+}
+
 // texture_sampler.cpp's filter_lambda per lane (lod_argument, then the
 // logarithm only where the argument exceeds 1).
 Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& dst_dx, const QuadCoord2& dst_dy,
@@ -294,6 +319,15 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
   return filter_chosen(c, wrap, st, lanes, model, channels);
 }
 
+bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx,
+                                  const glm::dvec3& ddy, TextureModel model) {
+  const LaneFaces faces = select_faces(r);
+  LaneLevels level0;
+  for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
+  return magnified_by_bound(face_axes(faces, r[0], r[1], r[2]), face_axes(faces, ddx), face_axes(faces, ddy),
+                            lane_widths(level0), lane_heights(level0), model);
+}
+
 [[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx,
                                              const glm::dvec3& ddy, unsigned lanes, TextureModel model, int channels) {
   const LaneFaces faces = select_faces(r);
@@ -301,16 +335,18 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
   const LaneMask on_axis = a.ma == 0.0;  // the zero vector: the face's centre
   const QuadCoord2 st = {select(on_axis, broadcast(0.5), 0.5 * (a.sc / a.ma + 1.0)),
                          select(on_axis, broadcast(0.5), 0.5 * (a.tc / a.ma + 1.0))};
-  const QuadCoord2 dx = face_coord_derivative(a, face_axes(faces, ddx));
-  const QuadCoord2 dy = face_coord_derivative(a, face_axes(faces, ddy));
+  const LaneFaceAxes ax = face_axes(faces, ddx), ay = face_axes(faces, ddy);
   LaneLevels level0;
   for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
-  const Lanes lambda = filter_lambda(lane_widths(level0), lane_heights(level0), dx, dy, model);
+  const Lanes width = lane_widths(level0), height = lane_heights(level0);
   LevelChoice c;
-  if (!any(lambda > 0.0)) {  // magnified everywhere (the backdrop, mostly): level 0 of each face
-    c.fine = c.coarse = level0;
-  } else {
-    for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
+  c.fine = c.coarse = level0;  // magnified everywhere (the backdrop, mostly): level 0 of each face
+  // The bound spares the derivatives' eight divisions where it shows that.
+  if (!magnified_by_bound(a, ax, ay, width, height, model)) {
+    const Lanes lambda = filter_lambda(width, height, face_coord_derivative(a, ax), face_coord_derivative(a, ay), model);
+    if (any(lambda > 0.0)) {
+      for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
+    }
   }
   return filter_chosen(c, Wrap::clamp_to_edge, st, lanes, model, channels);
 }

@@ -27,4 +27,11 @@ QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& direction, co
                            const glm::dvec3& ddy, unsigned lanes, TextureModel model = TextureModel::exact,
                            int channels = 4);
 
+// True only if no lane of sample_cube_quad(mips, direction, ddx, ddy, ...,
+// model) is minified, by a bound that needs none of the derivatives'
+// divisions; the sampler skips them where it holds (the backdrop, mostly).
+// Exposed for the tests.
+bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& direction, const glm::dvec3& ddx,
+                                  const glm::dvec3& ddy, TextureModel model);
+
 }  // namespace sheen::cpu

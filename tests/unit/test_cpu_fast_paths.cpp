@@ -462,6 +462,67 @@ TEST(CpuFastPaths, CubeQuadWithPerLaneLevelsEqualsScalarSample) {
   EXPECT_EQ(zeros, 1L * kQuads * 4 * 32);
 }
 
+// The sampler's magnification bound (cube_quad_magnified_by_bound) may only
+// claim quads where the scalar sampler finds lambda = 0 in every lane, and
+// must claim most of the magnified quads of a plane, as the backdrop's faces
+// are. Derivative lengths span the threshold (lod argument 1/4 to 4).
+TEST(CpuFastPaths, CubeMagnificationBoundClaimsOnlyMagnifiedQuads) {
+  std::mt19937 rng(2718);
+  const CubeMips cube = noise_cube_chain(16, rng);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), log_scale(std::log(0.25), std::log(1.5));
+  constexpr int kQuads = 600;
+  long claimed = 0, magnified = 0, plane_magnified = 0, plane_claimed = 0, compared = 0, zeros = 0;
+  for (int n = 0; n < kQuads; ++n) {
+    const bool plane = n % 2 == 0;  // on the plane of a face (no change along the major axis), as the backdrop
+    const int face = static_cast<int>(rng() % 6);
+    const glm::dvec3 c = direction_on_face(face, rng);
+    const double ma = std::abs(c[face / 2]);
+    // |dst| ~ |ddx| / (2 ma) per pixel on 16 texels: argument ~ (8 |ddx| / ma)^2.
+    auto step = [&] {
+      glm::dvec3 v{unit(rng), unit(rng), unit(rng)};
+      if (plane) v[face / 2] = 0.0;
+      return v / glm::length(v) * (ma / 8.0) * std::exp(log_scale(rng));
+    };
+    const glm::dvec3 ddx = step(), ddy = step();
+    const std::array<glm::dvec3, 4> d = {c, c + ddx, c + ddy, c + ddx + ddy};
+    for (const TextureModel model : kModels) {
+      bool all_magnified = true;
+      for (int k = 0; k < 4; ++k) {
+        const int f = major_axis_face(d[k]);
+        const FaceAxes a = face_axes(f, d[k]);
+        const double lambda = filter_lambda({16.0, 16.0}, face_coord_derivative(a, face_axes(f, ddx)),
+                                            face_coord_derivative(a, face_axes(f, ddy)), model);
+        if (lambda > 0.0) all_magnified = false;
+      }
+      const bool claim = cube_quad_magnified_by_bound(cube, to_quad(d), ddx, ddy, model);
+      ASSERT_TRUE(!claim || all_magnified) << "quad " << n << " model " << model_index(model);
+      claimed += claim;
+      magnified += all_magnified;
+      if (plane && model == TextureModel::exact) {
+        plane_magnified += all_magnified;
+        plane_claimed += claim;
+      }
+      expect_cube_quad(cube, to_quad(d), ddx, ddy, model, compared, zeros);
+      if (HasFatalFailure()) return;
+    }
+  }
+  // With this seed: 1353 of the 2400 magnified, 758 claimed; on planes (exact
+  // model) 171 of 178.
+  EXPECT_GT(magnified, kQuads);  // both outcomes are tested
+  EXPECT_LT(magnified, 3L * kQuads);
+  EXPECT_GT(claimed, magnified / 4);
+  EXPECT_GT(plane_claimed, plane_magnified * 3 / 4);  // tight where the major axis does not change
+  // Never for NaN or infinite derivatives, nor for the zero vector.
+  const std::array<glm::dvec3, 4> on_z = {glm::dvec3(0.1, 0.2, 1.0), glm::dvec3(0.11, 0.2, 1.0),
+                                          glm::dvec3(0.1, 0.21, 1.0), glm::dvec3(0.11, 0.21, 1.0)};
+  for (const TextureModel model : kModels) {
+    EXPECT_TRUE(cube_quad_magnified_by_bound(cube, to_quad(on_z), {0.01, 0, 0}, {0, 0.01, 0}, model));
+    EXPECT_FALSE(cube_quad_magnified_by_bound(cube, to_quad(on_z), {kNaN, 0, 0}, {0, 0.01, 0}, model));
+    EXPECT_FALSE(cube_quad_magnified_by_bound(cube, to_quad(on_z), {0.01, 0, 0}, {0, kInf, 0}, model));
+    EXPECT_FALSE(cube_quad_magnified_by_bound(cube, to_quad({}), {0.01, 0, 0}, {0, 0.01, 0}, model));
+  }
+}
+
 // --- fewer channels asked: the same first channels, bit for bit.
 
 TEST(CpuFastPaths, QuadLookupsAskedForThreeChannelsFilterTheSameRgb) {
