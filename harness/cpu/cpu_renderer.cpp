@@ -45,7 +45,8 @@ ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptio
   primitives.triangles.reserve(triangles);  // clipping may add a few
   primitives.order.reserve(triangles);
   for (std::size_t i = 0; i < draws.size(); ++i) {
-    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives);
+    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives,
+                          thread_count(options));
   }
   const cpu::TileBins bins = cpu::bin_primitives(primitives, scene.width, scene.height);
 

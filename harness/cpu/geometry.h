@@ -13,7 +13,10 @@
 namespace sheen::cpu {
 
 // Fills draw.vertices and appends the draw's rasterisable primitives,
-// tagged with `draw_id`, to `out`.
-void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int height, PrimitiveList& out);
+// tagged with `draw_id`, to `out`. Large draws are split over up to
+// `threads` threads (vertices, then triangles, in contiguous runs joined in
+// order): the vertices and primitives are the same for any thread count.
+void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int height, PrimitiveList& out,
+                      int threads = 1);
 
 }  // namespace sheen::cpu

@@ -1,11 +1,10 @@
 #include "cpu/tile_renderer.h"
 
+#include <algorithm>
 #include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "cpu/quad_shading.h"
+#include "util/parallel.h"
 
 namespace sheen::cpu {
 namespace {
@@ -48,27 +47,18 @@ void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
                   Framebuffer& frame, int threads, TextureModel model) {
   std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    QuadTextures textures(model);
-    TileTarget target;
-    std::vector<glm::ivec2> fragments;  // reused: no allocation per line
-    try {
-      for (int tile = next++; tile < bins.count(); tile = next++) {
-        render_tile(tile, bins, primitives, draws, frame, target, textures, fragments);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = bins.count();  // the others stop at their next tile
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  std::atomic<bool> stop{false};  // a worker threw: the others stop at their next tile
+  run_on_threads(
+      std::max(threads, 1),
+      [&](int) {
+        QuadTextures textures(model);
+        TileTarget target;
+        std::vector<glm::ivec2> fragments;  // reused: no allocation per line
+        for (int tile = next++; tile < bins.count() && !stop; tile = next++) {
+          render_tile(tile, bins, primitives, draws, frame, target, textures, fragments);
+        }
+      },
+      &stop);
 }
 
 }  // namespace sheen::cpu

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -228,6 +229,99 @@ TEST(CpuClip, TriangleCrossingTheNearPlaneRendersOnlyItsVisiblePart) {
       EXPECT_EQ(fb.color(x, y).a, z > -1.0 ? 1.0 : 0.0) << x << "," << y;
       if (z > -1.0) {
         EXPECT_NEAR(fb.depth(x, y), (z + 1.0) / 2.0, 1e-9);
+      }
+    }
+  }
+}
+
+// A 64 x 64 grid of quads over the viewport whose z runs from -3 to 1 across
+// x (clip space, w = 1): the left part is behind the near plane, the
+// triangles across z = -1 are clipped, in every run of the geometry.
+DrawState near_plane_grid(bool wireframe) {
+  DrawState draw;
+  draw.vertex = &kClipVert;
+  draw.fragment = &kVaryingFrag;
+  draw.wireframe = wireframe;
+  constexpr int kCells = 64;
+  for (int j = 0; j <= kCells; ++j) {
+    for (int i = 0; i <= kCells; ++i) {
+      const double x = -1.0 + 2.0 * i / kCells, y = -1.0 + 2.0 * j / kCells;
+      draw.attributes.emplace_back(x, y, -3.0 + 2.0 * (x + 1.0) + 0.01 * y);
+    }
+  }
+  for (std::uint32_t j = 0; j < kCells; ++j) {
+    for (std::uint32_t i = 0; i < kCells; ++i) {
+      const std::uint32_t v = j * (kCells + 1) + i;
+      draw.triangles.push_back({v, v + 1, v + kCells + 2});
+      draw.triangles.push_back({v, v + kCells + 2, v + kCells + 1});
+    }
+  }
+  return draw;
+}
+
+void expect_same_vertex(const WindowVertex& a, const WindowVertex& b) {
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.z), std::bit_cast<std::uint64_t>(b.z));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.inv_w), std::bit_cast<std::uint64_t>(b.inv_w));
+}
+
+void expect_same_bounds(const PixelRect& a, const PixelRect& b) {
+  EXPECT_EQ(a.x0, b.x0);
+  EXPECT_EQ(a.y0, b.y0);
+  EXPECT_EQ(a.x1, b.x1);
+  EXPECT_EQ(a.y1, b.y1);
+}
+
+TEST(CpuGeometry, ThreadsGiveTheSameVerticesAndPrimitivesInTheSameOrder) {
+  for (const bool wireframe : {false, true}) {
+    DrawState one = near_plane_grid(wireframe);
+    PrimitiveList serial;
+    process_geometry(one, 3, 40, 30, serial, 1);
+    ASSERT_GT(one.vertices.size(), one.attributes.size());  // clipping made vertices
+    // ... in the last run too: a primitive of the last fifth uses one.
+    const std::uint32_t shaded = static_cast<std::uint32_t>(one.attributes.size());
+    std::uint32_t late_max = 0;
+    for (std::size_t i = serial.order.size() * 4 / 5; i < serial.order.size(); ++i) {
+      const PrimitiveList::Ref r = serial.order[i];
+      for (std::uint32_t id : r.line ? std::vector<std::uint32_t>(serial.lines[r.index].id.begin(), serial.lines[r.index].id.end())
+                                     : std::vector<std::uint32_t>(serial.triangles[r.index].id.begin(), serial.triangles[r.index].id.end())) {
+        late_max = std::max(late_max, id);
+      }
+    }
+    EXPECT_GE(late_max, shaded);
+    for (const int threads : {2, 3, 5}) {
+      SCOPED_TRACE("wireframe " + std::to_string(wireframe) + ", threads " + std::to_string(threads));
+      DrawState many = near_plane_grid(wireframe);
+      PrimitiveList parallel;
+      process_geometry(many, 3, 40, 30, parallel, threads);
+      ASSERT_EQ(many.vertices.size(), one.vertices.size());
+      for (std::size_t i = 0; i < one.vertices.size(); ++i) {
+        EXPECT_EQ(many.vertices[i].clip, one.vertices[i].clip) << i;
+        EXPECT_EQ(many.vertices[i].varyings, one.vertices[i].varyings) << i;
+      }
+      ASSERT_EQ(parallel.order.size(), serial.order.size());
+      for (std::size_t i = 0; i < serial.order.size(); ++i) {
+        const PrimitiveList::Ref a = serial.order[i], b = parallel.order[i];
+        ASSERT_EQ(a.line, b.line);
+        ASSERT_EQ(a.index, b.index);
+        if (a.line) {
+          const RasterLine &p = serial.lines[a.index], &q = parallel.lines[b.index];
+          EXPECT_EQ(p.id, q.id) << i;
+          EXPECT_EQ(p.draw, q.draw);
+          expect_same_vertex(p.a, q.a);
+          expect_same_vertex(p.b, q.b);
+          expect_same_bounds(p.bounds, q.bounds);
+        } else {
+          const RasterTriangle &p = serial.triangles[a.index], &q = parallel.triangles[b.index];
+          EXPECT_EQ(p.id, q.id) << i;
+          EXPECT_EQ(p.draw, q.draw);
+          EXPECT_EQ(p.area2, q.area2);
+          EXPECT_EQ(p.owns_ties, q.owns_ties);
+          for (int k = 0; k < 3; ++k) expect_same_vertex(p.v[k], q.v[k]);
+          expect_same_bounds(p.bounds, q.bounds);
+        }
+        if (HasFailure()) return;
       }
     }
   }

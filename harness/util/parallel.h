@@ -1,0 +1,34 @@
+#pragma once
+// Runs work(0) ... work(threads - 1) at once: work(0) on the calling thread,
+// the others on threads of their own, joined before it returns. The first
+// exception thrown by any of them is rethrown after all have finished; the
+// others can stop early by polling `stop` (set once one has thrown).
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace sheen {
+
+template <class Work>
+void run_on_threads(int threads, Work&& work, std::atomic<bool>* stop = nullptr) {
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto guarded = [&](int index) {
+    try {
+      work(index);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      if (stop != nullptr) *stop = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(guarded, i);
+  guarded(0);
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace sheen
