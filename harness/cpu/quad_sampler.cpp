@@ -93,10 +93,11 @@ LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, un
 }
 
 // The four corners' words (00, 10, 01, 11) when every lane reads `level`
-// and is sampled: one AVX2 gather per corner. False where that does not
-// apply (no AVX2, a level's last bytes, a level of 2^30 bytes or more).
-bool gather_words(const Image8& level, const Footprint& f, std::array<LaneInts, 4>& words) {
-#ifdef __AVX2__
+// and is sampled: the offsets computed in lanes with one bounds check, then
+// 16 plain 32-bit loads (on this project's AMD machine they measured 3 to 5%
+// faster per frame than four AVX2 gathers). False where that does not
+// apply (a level's last bytes, a level of 2^30 bytes or more).
+bool one_level_words(const Image8& level, const Footprint& f, std::array<LaneInts, 4>& words) {
   if (level.pixels.size() >= (std::size_t{1} << 30)) return false;
   const std::int32_t row = level.width * level.channels;
   const LaneInts row0 = __builtin_convertvector(f.j0, LaneInts) * row, row1 = __builtin_convertvector(f.j1, LaneInts) * row;
@@ -105,14 +106,14 @@ bool gather_words(const Image8& level, const Footprint& f, std::array<LaneInts, 
   const std::array<LaneInts, 4> offset = {row0 + col0, row0 + col1, row1 + col0, row1 + col1};
   const std::int32_t last = static_cast<std::int32_t>(level.pixels.size()) - 4;
   const LaneInts past = (offset[0] > last) | (offset[1] > last) | (offset[2] > last) | (offset[3] > last);
-  if (!_mm_testz_si128((__m128i)past, (__m128i)past)) return false;
-  const int* base = reinterpret_cast<const int*>(level.pixels.data());
-  for (int n = 0; n < 4; ++n) words[n] = (LaneInts)_mm_i32gather_epi32(base, (__m128i)offset[n], 1);
+  if ((past[0] | past[1] | past[2] | past[3]) != 0) return false;
+  const std::uint8_t* bytes = level.pixels.data();
+  for (int n = 0; n < 4; ++n) {
+    std::array<std::int32_t, kLanes> w;
+    for (int k = 0; k < kLanes; ++k) std::memcpy(&w[k], bytes + offset[n][k], 4);
+    words[n] = LaneInts{w[0], w[1], w[2], w[3]};
+  }
   return true;
-#else
-  (void)level, (void)f, (void)words;
-  return false;
-#endif
 }
 
 // Byte c of each lane's word, exactly converted (as k -> double).
@@ -123,7 +124,7 @@ Lanes channel(const LaneInts& words, int c) { return __builtin_convertvector((wo
 template <int Channels>
 QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes) {
   std::array<LaneInts, 4> words;
-  if (!(one_level && lanes == 0xF && gather_words(*level[0], f, words))) {
+  if (!(one_level && lanes == 0xF && one_level_words(*level[0], f, words))) {
     words = {texel_words(level, f.i0, f.j0, lanes), texel_words(level, f.i1, f.j0, lanes),
              texel_words(level, f.i0, f.j1, lanes), texel_words(level, f.i1, f.j1, lanes)};
   }
