@@ -15,11 +15,13 @@
 // rendering into one frame-sized buffer gives, without its cache misses.
 #include <array>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "cpu/lanes.h"
+#include "cpu/texture_sampler.h"  // kByte
 #include "image/image_buf.h"
 #include "scene/scene.h"
 
@@ -90,5 +92,59 @@ class Framebuffer {
   glm::vec4 clear_pixel_;
   std::vector<double> depth_;  // window order; empty unless kept
 };
+
+// The per-quad reads and writes, inline: called for every quad, they take
+// the twin's colour in registers (measured 4 to 5% faster per frame than
+// calls into framebuffer.cpp).
+namespace detail {
+
+using LaneFloats = float __attribute__((vector_size(kLanes * sizeof(float))));
+
+// An RGBA8 target's k / 255 (as to_float() reads byte k), k = v * 255
+// rounded to nearest, 255 for v >= 1 (255 / 255 is 1 exactly), 0 for v <= 0
+// or NaN; an RGBA32F target's float. Lane by lane. float(k * (1.0 / 255.0))
+// is the float k / 255.0f for every k in 0..255 (tested exhaustively), without
+// a division.
+inline LaneFloats stored_lanes(OutputFormat format, const Lanes& v) {
+  if (format != OutputFormat::png) return __builtin_convertvector(v, LaneFloats);
+  const Lanes k = floor(select(v >= 1.0, broadcast(255.0), select(v > 0.0, v * 255.0 + 0.5, broadcast(0.0))));
+  return __builtin_convertvector(k * kByte, LaneFloats);
+}
+
+}  // namespace detail
+
+inline void TileTarget::write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba) {
+  std::array<detail::LaneFloats, 4> c;
+  for (int i = 0; i < 4; ++i) c[i] = detail::stored_lanes(format_, rgba[i]);
+  // Transposed: lane k's RGBA together, one store per pixel.
+  const detail::LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
+  const detail::LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
+  const detail::LaneFloats rg23 = __builtin_shuffle(c[0], c[1], LaneInts{2, 6, 3, 7});
+  const detail::LaneFloats ba23 = __builtin_shuffle(c[2], c[3], LaneInts{2, 6, 3, 7});
+  const std::array<detail::LaneFloats, kLanes> pixels = {
+      __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
+      __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
+  float* const quad = &color_[4 * offset(x, y)];
+  for (int k = 0; k < kLanes; ++k) {
+    if (fragments & (1u << k)) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(detail::LaneFloats));
+  }
+}
+
+inline Lanes TileTarget::quad_depth(int x, int y) const {
+  const double* quad = &depth_[offset(x, y)];
+  if (x + 1 < x1_ && y + 1 < y1_) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
+  Lanes d = broadcast(1.0);  // at the rectangle's odd right or top edge
+  for (int k = 0; k < kLanes; ++k) {
+    if (x + (k & 1) < x1_ && y + (k >> 1) < y1_) d[k] = quad[lane_offset(k)];
+  }
+  return d;
+}
+
+inline void TileTarget::set_quad_depth(int x, int y, unsigned fragments, const Lanes& depth) {
+  double* quad = &depth_[offset(x, y)];
+  for (int k = 0; k < kLanes; ++k) {
+    if (fragments & (1u << k)) quad[lane_offset(k)] = depth[k];
+  }
+}
 
 }  // namespace sheen::cpu
