@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "cpu/rasterizer.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/tiles.h"
+#include "util/parallel.h"
 
 namespace sheen::cpu {
 namespace {
@@ -325,6 +328,36 @@ TEST(CpuGeometry, ThreadsGiveTheSameVerticesAndPrimitivesInTheSameOrder) {
       }
     }
   }
+}
+
+// A vertex twin that fails on one vertex (a stand-in for any exception in
+// a run): process_geometry rethrows it from its threads instead of leaving
+// the others waiting at the barrier between vertices and triangles.
+void failing_vert(const glm::dvec3& a, const DrawUniforms&, const TwinVariant&, ShadedVertex& out) {
+  if (a.x == 1.0 && a.y == 1.0) throw std::runtime_error("vertex twin failed");
+  out.clip = {a.x, a.y, a.z, 1.0};
+}
+const VertexTwin kFailingVert = {"failing.vert", failing_vert, 0};
+
+TEST(CpuGeometry, AnExceptionInOneRunReachesTheCaller) {
+  for (const int threads : {1, 2, 3}) {
+    DrawState draw = near_plane_grid(false);
+    draw.vertex = &kFailingVert;  // the grid's last vertex is (1, 1)
+    PrimitiveList primitives;
+    EXPECT_THROW(process_geometry(draw, 0, 40, 30, primitives, threads), std::runtime_error) << threads;
+  }
+  std::atomic<bool> stop{false};
+  std::atomic<int> ran{0};
+  EXPECT_THROW(run_on_threads(
+                   4,
+                   [&](int i) {
+                     ++ran;
+                     if (i == 2) throw std::runtime_error("worker 2");
+                   },
+                   &stop),
+               std::runtime_error);
+  EXPECT_EQ(ran, 4);  // every worker ran and was joined
+  EXPECT_TRUE(stop);
 }
 
 TEST(CpuClip, HugeTriangleIsCutAtTheGuardBandAndStillCoversTheViewport) {
