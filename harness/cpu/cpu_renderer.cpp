@@ -39,21 +39,21 @@ ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptio
   const SceneFrame frame = make_scene_frame(scene);
   std::vector<cpu::DrawState> draws = cpu::make_draws(scene, frame, assets, options.variant);
 
+  const int threads = thread_count(options);
   cpu::PrimitiveList primitives;
   std::size_t triangles = 0;
   for (const cpu::DrawState& d : draws) triangles += d.triangles.size();
   primitives.triangles.reserve(triangles);  // clipping may add a few
   primitives.order.reserve(triangles);
   for (std::size_t i = 0; i < draws.size(); ++i) {
-    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives,
-                          thread_count(options));
+    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives, threads);
   }
   const cpu::TileBins bins = cpu::bin_primitives(primitives, scene.width, scene.height);
 
   // glClear (17.4.3): background colour with alpha 0, depth 1 (each tile
   // cleared just before it is rasterised: framebuffer.h).
   cpu::Framebuffer fb(scene.width, scene.height, scene.format, glm::dvec4(scene.background_color, 0.0));
-  cpu::render_tiles(bins, primitives, draws, fb, thread_count(options), options.texture_model);
+  cpu::render_tiles(bins, primitives, draws, fb, threads, options.texture_model);
   return fb.take_image();
 }
 

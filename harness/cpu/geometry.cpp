@@ -100,11 +100,10 @@ void set_up_triangles(const GeometryInput& in, std::size_t begin, std::size_t en
 }
 
 // Vertices [begin, end): the vertex twin, then the window coordinates.
-void shade_vertices(const DrawState& draw, std::size_t begin, std::size_t end, GeometryInput& in,
-                    std::vector<ShadedVertex>& out) {
+void shade_vertices(DrawState& draw, std::size_t begin, std::size_t end, GeometryInput& in) {
   for (std::size_t i = begin; i < end; ++i) {
-    draw.vertex->run(draw.attributes[i], draw.uniforms, draw.variant, out[i]);
-    in.window[i] = to_window(out[i].clip, in.width, in.height);
+    draw.vertex->run(draw.attributes[i], draw.uniforms, draw.variant, draw.vertices[i]);
+    in.window[i] = to_window(draw.vertices[i].clip, in.width, in.height);
   }
 }
 
@@ -149,7 +148,7 @@ void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int hei
   run_on_threads(parts, [&](int part) {
     const auto [v0, v1] = part_range(count, part, parts);
     try {
-      shade_vertices(draw, v0, v1, in, draw.vertices);
+      shade_vertices(draw, v0, v1, in);
     } catch (...) {
       shaded.arrive_and_drop();  // the others go on; run_on_threads rethrows
       throw;

@@ -256,6 +256,13 @@ QuadCoord2 face_coord_derivative(const LaneFaceAxes& a, const LaneFaceAxes& d) {
   return {(d.sc - a.sc * d.ma / a.ma) / (2.0 * a.ma), (d.tc - a.tc * d.ma / a.ma) / (2.0 * a.ma)};
 }
 
+// Level 0 of each lane's face.
+LaneLevels face_levels0(const CubeMips& mips, const LaneFaces& faces) {
+  LaneLevels level0;
+  for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
+  return level0;
+}
+
 // True only if every lane's lambda is 0. With r = sc / ma (|r| <= 1),
 // |ds| = |dsc - r dma| / (2 |ma|) <= (|dsc| + |dma|) / (2 |ma|), likewise
 // |dt|: so S = w (|dsc| + |dma|) and T = h (|dtc| + |dma|) bound 2 |ma| |ds| w
@@ -323,8 +330,7 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
 bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx,
                                   const glm::dvec3& ddy, TextureModel model) {
   const LaneFaces faces = select_faces(r);
-  LaneLevels level0;
-  for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
+  const LaneLevels level0 = face_levels0(mips, faces);
   return magnified_by_bound(face_axes(faces, r[0], r[1], r[2]), face_axes(faces, ddx), face_axes(faces, ddy),
                             lane_widths(level0), lane_heights(level0), model);
 }
@@ -337,8 +343,7 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
   const QuadCoord2 st = {select(on_axis, broadcast(0.5), 0.5 * (a.sc / a.ma + 1.0)),
                          select(on_axis, broadcast(0.5), 0.5 * (a.tc / a.ma + 1.0))};
   const LaneFaceAxes ax = face_axes(faces, ddx), ay = face_axes(faces, ddy);
-  LaneLevels level0;
-  for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
+  const LaneLevels level0 = face_levels0(mips, faces);
   const Lanes width = lane_widths(level0), height = lane_heights(level0);
   LevelChoice c;
   c.fine = c.coarse = level0;  // magnified everywhere (the backdrop, mostly): level 0 of each face

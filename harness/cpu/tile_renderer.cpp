@@ -1,6 +1,5 @@
 #include "cpu/tile_renderer.h"
 
-#include <algorithm>
 #include <atomic>
 
 #include "cpu/quad_shading.h"
@@ -49,7 +48,7 @@ void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const s
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};  // a worker threw: the others stop at their next tile
   run_on_threads(
-      std::max(threads, 1),
+      threads,  // at least the calling thread
       [&](int) {
         QuadTextures textures(model);
         TileTarget target;

@@ -285,12 +285,10 @@ TEST(CpuGeometry, ThreadsGiveTheSameVerticesAndPrimitivesInTheSameOrder) {
     // ... in the last run too: a primitive of the last fifth uses one.
     const std::uint32_t shaded = static_cast<std::uint32_t>(one.attributes.size());
     std::uint32_t late_max = 0;
+    auto largest = [](const auto& ids) { return *std::max_element(ids.begin(), ids.end()); };
     for (std::size_t i = serial.order.size() * 4 / 5; i < serial.order.size(); ++i) {
       const PrimitiveList::Ref r = serial.order[i];
-      for (std::uint32_t id : r.line ? std::vector<std::uint32_t>(serial.lines[r.index].id.begin(), serial.lines[r.index].id.end())
-                                     : std::vector<std::uint32_t>(serial.triangles[r.index].id.begin(), serial.triangles[r.index].id.end())) {
-        late_max = std::max(late_max, id);
-      }
+      late_max = std::max(late_max, r.line ? largest(serial.lines[r.index].id) : largest(serial.triangles[r.index].id));
     }
     EXPECT_GE(late_max, shaded);
     for (const int threads : {2, 3, 5}) {
