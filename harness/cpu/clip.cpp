@@ -16,15 +16,6 @@ constexpr std::array<glm::dvec4, 6> kPlanes = {
     glm::dvec4(0.0, -1.0, 0.0, kGuardBand),  // y <= K w
 };
 
-// Bit i set: outside plane i.
-unsigned outcode(const glm::dvec4& clip) {
-  unsigned code = 0;
-  for (std::size_t i = 0; i < kPlanes.size(); ++i) {
-    if (glm::dot(kPlanes[i], clip) < 0.0) code |= 1u << i;
-  }
-  return code;
-}
-
 ShadedVertex lerp(const ShadedVertex& a, const ShadedVertex& b, double t, int varying_count) {
   ShadedVertex v;
   v.clip = a.clip + t * (b.clip - a.clip);
@@ -58,9 +49,17 @@ void clip_polygon(const std::vector<ShadedVertex>& in, const glm::dvec4& plane, 
 
 }  // namespace
 
+unsigned clip_outcode(const glm::dvec4& clip) {
+  unsigned code = 0;
+  for (std::size_t i = 0; i < kPlanes.size(); ++i) {
+    if (glm::dot(kPlanes[i], clip) < 0.0) code |= 1u << i;
+  }
+  return code;
+}
+
 ClipOutcome clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const ShadedVertex& c,
                           int varying_count, std::vector<ShadedVertex>& polygon) {
-  const unsigned ca = outcode(a.clip), cb = outcode(b.clip), cc = outcode(c.clip);
+  const unsigned ca = clip_outcode(a.clip), cb = clip_outcode(b.clip), cc = clip_outcode(c.clip);
   if ((ca & cb & cc) != 0) return ClipOutcome::outside;  // all three outside one plane
   if ((ca | cb | cc) == 0) return ClipOutcome::inside;   // the common case
   // Rare (near plane, guard band): vertices made by one plane may lie
@@ -69,7 +68,7 @@ ClipOutcome clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const Sh
   std::vector<ShadedVertex> next;
   for (std::size_t i = 0; i < kPlanes.size() && !current.empty(); ++i) {
     unsigned crossed = 0;
-    for (const ShadedVertex& v : current) crossed |= outcode(v.clip);
+    for (const ShadedVertex& v : current) crossed |= clip_outcode(v.clip);
     if ((crossed & (1u << i)) == 0) continue;
     clip_polygon(current, kPlanes[i], varying_count, next);
     current.swap(next);
@@ -81,7 +80,7 @@ ClipOutcome clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const Sh
 
 ClipOutcome clip_line(const ShadedVertex& a, const ShadedVertex& b, int varying_count, ShadedVertex& a_out,
                       ShadedVertex& b_out) {
-  const unsigned ca = outcode(a.clip), cb = outcode(b.clip);
+  const unsigned ca = clip_outcode(a.clip), cb = clip_outcode(b.clip);
   if ((ca & cb) != 0) return ClipOutcome::outside;
   if ((ca | cb) == 0) return ClipOutcome::inside;
   // Liang-Barsky: the visible parameter range [t0, t1] of a + t (b - a).

@@ -16,6 +16,11 @@ inline constexpr double kGuardBand = 16.0;
 
 enum class ClipOutcome { inside, outside, clipped };
 
+// Bit i set: `clip` lies outside plane i of the six (near, far, then the
+// guard band's -x, +x, -y, +y). A triangle whose three codes are 0 is inside
+// (clip_triangle returns `inside`); one whose codes share a bit is outside.
+unsigned clip_outcode(const glm::dvec4& clip);
+
 // Clips triangle (a, b, c). Only for `clipped` is `polygon` set (replaced):
 // the convex remainder in the triangle's winding order, at least 3 vertices.
 // `varying_count` limits the interpolated varyings.

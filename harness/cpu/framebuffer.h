@@ -125,6 +125,10 @@ inline void TileTarget::write_quad_color(int x, int y, unsigned fragments, const
       __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
       __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
   float* const quad = &color_[4 * offset(x, y)];
+  if (fragments == 0xF) {  // the whole quad (most): stores without tests
+    for (int k = 0; k < kLanes; ++k) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(detail::LaneFloats));
+    return;
+  }
   for (int k = 0; k < kLanes; ++k) {
     if (fragments & (1u << k)) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(detail::LaneFloats));
   }
@@ -142,6 +146,10 @@ inline Lanes TileTarget::quad_depth(int x, int y) const {
 
 inline void TileTarget::set_quad_depth(int x, int y, unsigned fragments, const Lanes& depth) {
   double* quad = &depth_[offset(x, y)];
+  if (fragments == 0xF) {
+    for (int k = 0; k < kLanes; ++k) quad[lane_offset(k)] = depth[k];
+    return;
+  }
   for (int k = 0; k < kLanes; ++k) {
     if (fragments & (1u << k)) quad[lane_offset(k)] = depth[k];
   }

@@ -34,6 +34,7 @@ struct GeometryRun {
 struct GeometryInput {
   const DrawState* draw = nullptr;
   std::vector<WindowVertex> window;  // of draw->vertices
+  std::vector<unsigned> outcode;     // clip_outcode of draw->vertices
   std::uint32_t draw_id = 0;
   int width = 0, height = 0;
 };
@@ -86,13 +87,14 @@ void set_up_triangles(const GeometryInput& in, std::size_t begin, std::size_t en
       for (int e = 0; e < 3; ++e) emit_line(in, run, tri[e], tri[(e + 1) % 3]);
       continue;
     }
-    const ClipOutcome outcome = clip_triangle(draw.vertices[tri[0]], draw.vertices[tri[1]],
-                                              draw.vertices[tri[2]], draw.vertex->varying_count, polygon);
-    if (outcome == ClipOutcome::outside) continue;
-    if (outcome == ClipOutcome::inside) {
+    const unsigned codes[3] = {in.outcode[tri[0]], in.outcode[tri[1]], in.outcode[tri[2]]};
+    if ((codes[0] | codes[1] | codes[2]) == 0) {  // clip_triangle's `inside`, without its tests
       emit(in, run, tri);
       continue;
     }
+    const ClipOutcome outcome = clip_triangle(draw.vertices[tri[0]], draw.vertices[tri[1]],
+                                              draw.vertices[tri[2]], draw.vertex->varying_count, polygon);
+    if (outcome == ClipOutcome::outside) continue;
     const std::uint32_t first = add_vertex(in, run, polygon[0]);
     for (std::size_t i = 1; i < polygon.size(); ++i) add_vertex(in, run, polygon[i]);
     for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) emit(in, run, {first, first + i, first + i + 1});
@@ -104,6 +106,7 @@ void shade_vertices(DrawState& draw, std::size_t begin, std::size_t end, Geometr
   for (std::size_t i = begin; i < end; ++i) {
     draw.vertex->run(draw.attributes[i], draw.uniforms, draw.variant, draw.vertices[i]);
     in.window[i] = to_window(draw.vertices[i].clip, in.width, in.height);
+    in.outcode[i] = clip_outcode(draw.vertices[i].clip);
   }
 }
 
@@ -139,7 +142,7 @@ void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int hei
   const std::size_t count = draw.attributes.size();
   const int parts = static_cast<int>(
       std::clamp<std::size_t>(draw.triangles.size() / kTrianglesPerThread, 1, static_cast<std::size_t>(std::max(threads, 1))));
-  GeometryInput in{&draw, std::vector<WindowVertex>(count), draw_id, width, height};
+  GeometryInput in{&draw, std::vector<WindowVertex>(count), std::vector<unsigned>(count), draw_id, width, height};
   draw.vertices.assign(count, ShadedVertex{});
   std::vector<GeometryRun> runs(static_cast<std::size_t>(parts));
   for (GeometryRun& run : runs) run.primitives = &run.own;

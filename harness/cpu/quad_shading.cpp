@@ -22,8 +22,8 @@ unsigned depth_test(const QuadInput& q, const TileTarget& target) {
 // The twin on the quad's four fragments with vertex weights `weights`;
 // colour and depth of the `passed` ones written.
 void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const QuadWeights& weights, TileTarget& target,
-           QuadTextures& textures) {
-  QuadVaryings varyings{};  // the ones the twin does not read stay 0
+           QuadTextures& textures, VaryingScratch& scratch) {
+  QuadVaryings& varyings = scratch.for_draw(draw);  // the ones the twin does not read stay 0
   interpolate(weights, draw.vertices[q.id[0]].varyings.data(), draw.vertices[q.id[1]].varyings.data(),
               draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, draw.fragment->varyings,
               varyings.data());
@@ -44,16 +44,16 @@ glsl_quad::vec4 run_fragment_twin(const DrawState& draw, const QuadVaryings& var
 }
 
 void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw, TileTarget& target,
-                QuadTextures& textures) {
+                QuadTextures& textures, VaryingScratch& varyings) {
   const QuadWeights abc = barycentric(t, quad);
   const QuadInput q{quad.x, quad.y, quad.mask, window_depth(t, abc), t.id};
   const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
-  shade(q, passed, draw, perspective_weights(t, abc), target, textures);
+  shade(q, passed, draw, perspective_weights(t, abc), target, textures, varyings);
 }
 
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
-                     TileTarget& target, QuadTextures& textures) {
+                     TileTarget& target, QuadTextures& textures, VaryingScratch& varyings) {
   Lanes t{};
   for (int k = 0; k < kLanes; ++k) t[k] = line_parameter(line, x + (k & 1), y + (k >> 1));
   const QuadInput q{x, y, mask, (1.0 - t) * line.a.z + t * line.b.z, {line.id[0], line.id[1], line.id[0]}};
@@ -61,7 +61,7 @@ void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const 
   if (passed == 0) return;
   // 14.5.1: ((1 - t) f_a / w_a + t f_b / w_b) / ((1 - t) / w_a + t / w_b).
   const Lanes pa = (1.0 - t) * line.a.inv_w, pb = t * line.b.inv_w;
-  shade(q, passed, draw, {pa / (pa + pb), pb / (pa + pb), broadcast(0.0)}, target, textures);
+  shade(q, passed, draw, {pa / (pa + pb), pb / (pa + pb), broadcast(0.0)}, target, textures, varyings);
 }
 
 }  // namespace sheen::cpu

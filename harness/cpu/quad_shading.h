@@ -24,14 +24,33 @@ namespace sheen::cpu {
 glsl_quad::vec4 run_fragment_twin(const DrawState& draw, const QuadVaryings& varyings, unsigned shaded,
                                   QuadTextures& textures);
 
+// The varyings of one thread's quads, reused from quad to quad: a quad
+// overwrites the ones its draw's twin reads (FragmentTwin::varyings) and the
+// others stay 0, so nothing is cleared per quad (clearing all kMaxVaryings
+// per quad took about 3% of a frame); they are cleared when the draw changes.
+class VaryingScratch {
+ public:
+  QuadVaryings& for_draw(const DrawState& draw) {
+    if (&draw != draw_) {
+      values_ = {};
+      draw_ = &draw;
+    }
+    return values_;
+  }
+
+ private:
+  QuadVaryings values_{};
+  const DrawState* draw_ = nullptr;
+};
+
 // A triangle's quad (rasterizer.h).
 void shade_quad(const Quad& quad, const RasterTriangle& triangle, const DrawState& draw, TileTarget& target,
-                QuadTextures& textures);
+                QuadTextures& textures, VaryingScratch& varyings);
 
 // A line's quad at even (x, y); mask bit k: fragment k (rasterizer.h's
 // order) is one of the line's. Varyings and depth per 14.5.1 from
 // line_parameter: perspective-correct, depth linear in t.
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
-                     TileTarget& target, QuadTextures& textures);
+                     TileTarget& target, QuadTextures& textures, VaryingScratch& varyings);
 
 }  // namespace sheen::cpu

@@ -8,17 +8,18 @@
 namespace sheen::cpu {
 namespace {
 
-// floor(a / b) for b > 0.
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  std::int64_t q = a / b;
-  return (a % b != 0 && a < 0) ? q - 1 : q;
+// floor(a / 256): an arithmetic shift (C++20 defines >> of a negative
+// value so), without the two int64 divisions of a general floor division.
+std::int64_t floor_div_subpixel(std::int64_t a) {
+  static_assert(kSubpixel == std::int64_t{1} << kSubpixelBits);
+  return a >> kSubpixelBits;
 }
 
 // Pixel range whose centres p * 256 + 128 lie in [lo, hi], half-open.
 std::pair<int, int> centre_range(std::int64_t lo, std::int64_t hi, int size) {
   const std::int64_t half = kSubpixel / 2;
-  const std::int64_t first = floor_div(lo - half + kSubpixel - 1, kSubpixel);
-  const std::int64_t last = floor_div(hi - half, kSubpixel);
+  const std::int64_t first = floor_div_subpixel(lo - half + kSubpixel - 1);
+  const std::int64_t last = floor_div_subpixel(hi - half);
   return {static_cast<int>(std::clamp<std::int64_t>(first, 0, size)),
           static_cast<int>(std::clamp<std::int64_t>(last + 1, 0, size))};
 }
@@ -37,15 +38,6 @@ WindowVertex to_window(const glm::dvec4& clip, int width, int height) {
   w.z = (ndc.z + 1.0) / 2.0;
   w.inv_w = 1.0 / clip.w;
   return w;
-}
-
-std::int64_t edge_at(const RasterTriangle& t, int i, int px, int py) {
-  const WindowVertex& a = t.v[(i + 1) % 3];
-  const WindowVertex& b = t.v[(i + 2) % 3];
-  const std::int64_t cx = px * kSubpixel + kSubpixel / 2;
-  const std::int64_t cy = py * kSubpixel + kSubpixel / 2;
-  // Positive on the left of a -> b, i.e. inside a counter-clockwise triangle.
-  return (b.x - a.x) * (cy - a.y) - (b.y - a.y) * (cx - a.x);
 }
 
 std::optional<RasterTriangle> setup_triangle(const std::array<WindowVertex, 3>& v,

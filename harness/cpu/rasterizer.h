@@ -75,7 +75,14 @@ struct Quad {
 };
 
 // Edge function i at the centre of pixel (px, py).
-std::int64_t edge_at(const RasterTriangle& t, int i, int px, int py);
+inline std::int64_t edge_at(const RasterTriangle& t, int i, int px, int py) {
+  const WindowVertex& a = t.v[(i + 1) % 3];
+  const WindowVertex& b = t.v[(i + 2) % 3];
+  const std::int64_t cx = px * kSubpixel + kSubpixel / 2;
+  const std::int64_t cy = py * kSubpixel + kSubpixel / 2;
+  // Positive on the left of a -> b, i.e. inside a counter-clockwise triangle.
+  return (b.x - a.x) * (cy - a.y) - (b.y - a.y) * (cx - a.x);
+}
 
 // True if a centre with edge values e is covered (tie rule included).
 inline bool covers(const RasterTriangle& t, const std::array<std::int64_t, 3>& e) {
@@ -129,7 +136,9 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
   const std::int64_t quads_per_row = (x1 - qx0 + 1) / 2;
   std::array<std::int64_t, 3> base{}, step_x{}, step_y{}, slack{};
   std::array<Lanes, 3> lane_offset{};  // fragment k's edge values minus fragment 0's
-  std::array<LaneMask, 3> ties{};      // all lanes set where edge i owns its ties
+  // covers() on integral edge values: e > 0, or e >= 0 where the edge owns
+  // its ties, i.e. e > -1/2 (one comparison per edge).
+  std::array<double, 3> above{};
   for (int i = 0; i < 3; ++i) {
     base[i] = edge_at(t, i, qx0, qy0);
     step_x[i] = edge_at(t, i, qx0 + 1, qy0) - base[i];
@@ -137,7 +146,7 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
     slack[i] = std::max<std::int64_t>(step_x[i], 0) + std::max<std::int64_t>(step_y[i], 0);
     const double sx = static_cast<double>(step_x[i]), sy = static_cast<double>(step_y[i]);
     lane_offset[i] = Lanes{0.0, sx, sy, sx + sy};
-    ties[i] = t.owns_ties[i] ? ~LaneMask{} : LaneMask{};
+    above[i] = t.owns_ties[i] ? -0.5 : 0.0;
   }
   // Edge values are stepped by exact arithmetic (int64 along the rows, exact
   // integral doubles along a row): the same numbers as evaluating each
@@ -149,9 +158,7 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
     const auto [n0, n1] = coverable_quads(row, step_x, slack, quads_per_row);
     for (int i = 0; i < 3; ++i) q.edge[i] = static_cast<double>(row[i] + n0 * 2 * step_x[i]) + lane_offset[i];
     for (q.x = qx0 + static_cast<int>(2 * n0); q.x < qx0 + 2 * n1; q.x += 2) {
-      // covers() per lane: e > 0, or e == 0 on an edge that owns its ties.
-      LaneMask covered = ~LaneMask{};
-      for (int i = 0; i < 3; ++i) covered &= (q.edge[i] > 0.0) | ((q.edge[i] == 0.0) & ties[i]);
+      const LaneMask covered = (q.edge[0] > above[0]) & (q.edge[1] > above[1]) & (q.edge[2] > above[2]);
       q.mask = lane_bits(covered) & quad_inside(rect, q.x, q.y);
       if (q.mask != 0) visit(q);
       for (int i = 0; i < 3; ++i) q.edge[i] += static_cast<double>(2 * step_x[i]);

@@ -11,7 +11,7 @@ namespace {
 // The line's fragments in rect, one quad at a time (line_fragments sorts
 // them by quad).
 void render_line(const RasterLine& line, const PixelRect& rect, const DrawState& draw, TileTarget& target,
-                 QuadTextures& textures, std::vector<glm::ivec2>& fragments) {
+                 QuadTextures& textures, VaryingScratch& varyings, std::vector<glm::ivec2>& fragments) {
   line_fragments(line, rect, fragments);
   for (std::size_t i = 0; i < fragments.size();) {
     const int qx = fragments[i].x & ~1, qy = fragments[i].y & ~1;
@@ -19,24 +19,24 @@ void render_line(const RasterLine& line, const PixelRect& rect, const DrawState&
     for (; i < fragments.size() && (fragments[i].x & ~1) == qx && (fragments[i].y & ~1) == qy; ++i) {
       mask |= 1u << ((fragments[i].x - qx) + 2 * (fragments[i].y - qy));
     }
-    shade_line_quad(qx, qy, mask, line, draw, target, textures);
+    shade_line_quad(qx, qy, mask, line, draw, target, textures, varyings);
   }
 }
 
 void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives,
                  const std::vector<DrawState>& draws, Framebuffer& frame, TileTarget& target, QuadTextures& textures,
-                 std::vector<glm::ivec2>& fragments) {
+                 VaryingScratch& varyings, std::vector<glm::ivec2>& fragments) {
   const PixelRect rect = bins.rect(tile);
   target.begin(frame.format(), rect.x0, rect.y0, rect.x1, rect.y1, frame.clear_pixel());  // glClear of the tile
   for (std::uint32_t index : bins.primitives[tile]) {
     const PrimitiveList::Ref& ref = primitives.order[index];
     const DrawState& draw = draws[primitives.draw(ref)];
     if (ref.line) {
-      render_line(primitives.lines[ref.index], rect, draw, target, textures, fragments);
+      render_line(primitives.lines[ref.index], rect, draw, target, textures, varyings, fragments);
       continue;
     }
     const RasterTriangle& t = primitives.triangles[ref.index];
-    for_each_quad(t, rect, [&](const Quad& q) { shade_quad(q, t, draw, target, textures); });
+    for_each_quad(t, rect, [&](const Quad& q) { shade_quad(q, t, draw, target, textures, varyings); });
   }
   frame.store(target);  // tiles own their pixels: no two threads store the same
 }
@@ -52,9 +52,10 @@ void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const s
       [&](int) {
         QuadTextures textures(model);
         TileTarget target;
+        VaryingScratch varyings;
         std::vector<glm::ivec2> fragments;  // reused: no allocation per line
         for (int tile = next++; tile < bins.count() && !stop; tile = next++) {
-          render_tile(tile, bins, primitives, draws, frame, target, textures, fragments);
+          render_tile(tile, bins, primitives, draws, frame, target, textures, varyings, fragments);
         }
       },
       &stop);
