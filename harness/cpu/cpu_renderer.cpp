@@ -28,8 +28,7 @@ void check_scene(const Scene& scene) {
 }
 
 int thread_count(const CpuRenderOptions& options) {
-  if (options.threads > 0) return options.threads;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return options.threads > 0 ? options.threads : hardware_threads();
 }
 
 }  // namespace
@@ -46,14 +45,15 @@ ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptio
   primitives.triangles.reserve(triangles);  // clipping may add a few
   primitives.order.reserve(triangles);
   for (std::size_t i = 0; i < draws.size(); ++i) {
-    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives, threads);
+    cpu::process_geometry(draws[i], static_cast<std::uint32_t>(i), scene.width, scene.height, primitives, threads,
+                          options.pool);
   }
   const cpu::TileBins bins = cpu::bin_primitives(primitives, scene.width, scene.height);
 
   // glClear (17.4.3): background colour with alpha 0, depth 1 (each tile
   // cleared just before it is rasterised: framebuffer.h).
   cpu::Framebuffer fb(scene.width, scene.height, scene.format, glm::dvec4(scene.background_color, 0.0));
-  cpu::render_tiles(bins, primitives, draws, fb, threads, options.texture_model);
+  cpu::render_tiles(bins, primitives, draws, fb, threads, options.texture_model, options.pool);
   return fb.take_image();
 }
 

@@ -11,6 +11,7 @@
 #include "cpu/twins/twin.h"
 #include "image/image_buf.h"
 #include "scene/scene.h"
+#include "util/worker_pool.h"
 
 namespace sheen {
 
@@ -21,6 +22,9 @@ struct CpuRenderOptions {
   TextureModel texture_model = TextureModel::exact;
   // The accepted variant the twins run as (grading; docs/grading.md).
   cpu::TwinVariant variant;
+  // Threads kept between renders (at least threads - 1 workers), for callers
+  // that render many frames; null: each parallel phase starts its own.
+  WorkerPool* pool = nullptr;
 };
 
 // Version of the reference (rasteriser + sampler + twins); goldens record it.

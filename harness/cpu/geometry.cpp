@@ -138,7 +138,7 @@ void join_runs(std::vector<GeometryRun>& runs, std::size_t shaded, DrawState& dr
 }  // namespace
 
 void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int height, PrimitiveList& out,
-                      int threads) {
+                      int threads, WorkerPool* pool) {
   const std::size_t count = draw.attributes.size();
   const int parts = static_cast<int>(
       std::clamp<std::size_t>(draw.triangles.size() / kTrianglesPerThread, 1, static_cast<std::size_t>(std::max(threads, 1))));
@@ -148,7 +148,9 @@ void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int hei
   for (GeometryRun& run : runs) run.primitives = &run.own;
   runs[0].primitives = &out;
   std::barrier shaded(parts);  // every vertex shaded before any triangle is set up
-  run_on_threads(parts, [&](int part) {
+  run_on_threads(
+      parts,
+      [&](int part) {
     const auto [v0, v1] = part_range(count, part, parts);
     try {
       shade_vertices(draw, v0, v1, in);
@@ -159,7 +161,8 @@ void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int hei
     shaded.arrive_and_wait();
     const auto [t0, t1] = part_range(draw.triangles.size(), part, parts);
     set_up_triangles(in, t0, t1, runs[static_cast<std::size_t>(part)]);
-  });
+      },
+      nullptr, pool);
   join_runs(runs, count, draw, out);
 }
 

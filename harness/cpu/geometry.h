@@ -9,6 +9,7 @@
 
 #include "cpu/draw_state.h"
 #include "cpu/primitives.h"
+#include "util/worker_pool.h"
 
 namespace sheen::cpu {
 
@@ -16,7 +17,8 @@ namespace sheen::cpu {
 // tagged with `draw_id`, to `out`. Large draws are split over up to
 // `threads` threads (vertices, then triangles, in contiguous runs joined in
 // order): the vertices and primitives are the same for any thread count.
+// `pool`: run_on_threads's (util/parallel.h).
 void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int height, PrimitiveList& out,
-                      int threads = 1);
+                      int threads = 1, WorkerPool* pool = nullptr);
 
 }  // namespace sheen::cpu

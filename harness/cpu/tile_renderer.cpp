@@ -44,7 +44,7 @@ void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives
 }  // namespace
 
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
-                  Framebuffer& frame, int threads, TextureModel model) {
+                  Framebuffer& frame, int threads, TextureModel model, WorkerPool* pool) {
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};  // a worker threw: the others stop at their next tile
   run_on_threads(
@@ -58,7 +58,7 @@ void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const s
           render_tile(tile, bins, primitives, draws, frame, target, textures, varyings, fragments);
         }
       },
-      &stop);
+      &stop, pool);
 }
 
 }  // namespace sheen::cpu

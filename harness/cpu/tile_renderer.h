@@ -9,10 +9,13 @@
 #include "cpu/primitives.h"
 #include "cpu/texture_model.h"
 #include "cpu/tiles.h"
+#include "util/worker_pool.h"
 
 namespace sheen::cpu {
 
+// `pool`: run_on_threads's (util/parallel.h).
 void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const std::vector<DrawState>& draws,
-                  Framebuffer& frame, int threads, TextureModel model = TextureModel::exact);
+                  Framebuffer& frame, int threads, TextureModel model = TextureModel::exact,
+                  WorkerPool* pool = nullptr);
 
 }  // namespace sheen::cpu

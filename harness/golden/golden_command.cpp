@@ -23,13 +23,16 @@ struct Fresh {
   nlohmann::json sidecar;
 };
 
-Fresh render_fresh(const std::filesystem::path& file, const GoldenRoots& roots, AssetLibrary& assets) {
+Fresh render_fresh(const std::filesystem::path& file, const GoldenRoots& roots, AssetLibrary& assets,
+                   WorkerPool& pool) {
   Fresh f;
   f.scene = load_scene(file);
   f.paths = golden_paths(file, f.scene.format, roots);
-  const ImageF exact = render_cpu(f.scene, assets);
+  CpuRenderOptions options;
+  options.pool = &pool;
+  const ImageF exact = render_cpu(f.scene, assets, options);
   f.image = stored_form(exact, f.scene.format);
-  f.envelope = stored_envelope(render_tolerance_envelope(f.scene, assets, exact, {}));
+  f.envelope = stored_envelope(render_tolerance_envelope(f.scene, assets, exact, options));
   f.sidecar = make_sidecar(f.paths, f.scene, f.image, assets_hash(f.scene, assets), &f.envelope);
   return f;
 }
@@ -73,9 +76,10 @@ bool store_one(const Fresh& f, bool update, std::ostream& out) {
 
 int run_golden(const GoldenOptions& options, std::ostream& out) {
   AssetLibrary assets;
+  WorkerPool pool(hardware_threads() - 1);  // four renders a scene
   int failed = 0;
   for (const auto& file : collect_scene_files(options.scenes, options.roots.scenes)) {
-    const Fresh f = render_fresh(file, options.roots, assets);
+    const Fresh f = render_fresh(file, options.roots, assets, pool);
     const bool ok = options.verify ? verify_one(f, out) : store_one(f, options.update, out);
     failed += ok ? 0 : 1;
   }

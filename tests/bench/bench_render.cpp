@@ -40,11 +40,18 @@ void BM_GpuRender(benchmark::State& state, const std::string& name) {
   for (auto _ : state) benchmark::DoNotOptimize(gl().render(scene, shaders).image.pixels.data());
 }
 
+// The CPU reference's threads, kept between frames as llvmpipe keeps its own.
+sheen::WorkerPool& cpu_workers() {
+  static sheen::WorkerPool pool(sheen::hardware_threads() - 1);
+  return pool;
+}
+
 // threads 0: render_cpu's default (one per hardware thread).
 void BM_CpuRender(benchmark::State& state, const std::string& name, int threads) {
   const sheen::Scene scene = task_scene(name);
   sheen::CpuRenderOptions options;
   options.threads = threads;
+  options.pool = &cpu_workers();
   sheen::render_cpu(scene, assets(), options);  // warm: textures built
   for (auto _ : state) benchmark::DoNotOptimize(sheen::render_cpu(scene, assets(), options).pixels.data());
 }
