@@ -92,26 +92,48 @@ LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, un
   return words;
 }
 
-// The four corners' words (00, 10, 01, 11) when every lane reads `level`
-// and is sampled: the offsets computed in lanes with one bounds check, then
-// 16 plain 32-bit loads (on this project's AMD machine they measured 3 to 5%
-// faster per frame than four AVX2 gathers). False where that does not
-// apply (a level's last bytes, a level of 2^30 bytes or more).
-bool one_level_words(const Image8& level, const Footprint& f, std::array<LaneInts, 4>& words) {
-  if (level.pixels.size() >= (std::size_t{1} << 30)) return false;
-  const std::int32_t row = level.width * level.channels;
+// The four corners' words (00, 10, 01, 11), each lane from its own level,
+// as texel_words reads them: the offsets computed in lanes, then 16 plain
+// 32-bit loads (on this project's AMD machine they measured 3 to 5% faster
+// per frame than four AVX2 gathers). A texel in a level's last 3 bytes (an
+// RGB level's last texel) is loaded from up to 3 bytes earlier and shifted
+// down, so the bytes past the level's end read 0. Lanes not in `lanes` are
+// loaded too (their indices are in range of their levels as well) and then
+// read 0. False for a level under 4 bytes or of 2^30 bytes or more:
+// texel_words reads those.
+bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes,
+                std::array<LaneInts, 4>& words) {
+  using LaneUInts = std::uint32_t __attribute__((vector_size(kLanes * sizeof(std::uint32_t))));
+  const std::int32_t channels = level[0]->channels;  // the same in every lane (one texture)
+  LaneInts row{}, last{};
+  for (int k = 0; k < (one_level ? 1 : kLanes); ++k) {
+    const std::size_t size = level[k]->pixels.size();
+    if (size < 4 || size >= (std::size_t{1} << 30)) return false;
+    row[k] = level[k]->width * channels;
+    last[k] = static_cast<std::int32_t>(size) - 4;  // the last offset a 32-bit load can start at
+  }
+  if (one_level) {
+    row = LaneInts{row[0], row[0], row[0], row[0]};
+    last = LaneInts{last[0], last[0], last[0], last[0]};
+  }
   const LaneInts row0 = __builtin_convertvector(f.j0, LaneInts) * row, row1 = __builtin_convertvector(f.j1, LaneInts) * row;
-  const LaneInts col0 = __builtin_convertvector(f.i0, LaneInts) * level.channels;
-  const LaneInts col1 = __builtin_convertvector(f.i1, LaneInts) * level.channels;
+  const LaneInts col0 = __builtin_convertvector(f.i0, LaneInts) * channels;
+  const LaneInts col1 = __builtin_convertvector(f.i1, LaneInts) * channels;
   const std::array<LaneInts, 4> offset = {row0 + col0, row0 + col1, row1 + col0, row1 + col1};
-  const std::int32_t last = static_cast<std::int32_t>(level.pixels.size()) - 4;
-  const LaneInts past = (offset[0] > last) | (offset[1] > last) | (offset[2] > last) | (offset[3] > last);
-  if ((past[0] | past[1] | past[2] | past[3]) != 0) return false;
-  const std::uint8_t* bytes = level.pixels.data();
+  const LaneInts end = (offset[0] > last) | (offset[1] > last) | (offset[2] > last) | (offset[3] > last);
+  const bool at_end = (end[0] | end[1] | end[2] | end[3]) != 0;
   for (int n = 0; n < 4; ++n) {
-    std::array<std::int32_t, kLanes> w;
-    for (int k = 0; k < kLanes; ++k) std::memcpy(&w[k], bytes + offset[n][k], 4);
-    words[n] = LaneInts{w[0], w[1], w[2], w[3]};
+    const LaneInts past = at_end ? (offset[n] > last ? offset[n] - last : LaneInts{}) : LaneInts{};  // bytes
+    const LaneInts start = offset[n] - past;
+    std::array<std::uint32_t, kLanes> w;
+    for (int k = 0; k < kLanes; ++k) std::memcpy(&w[k], level[k]->pixels.data() + start[k], 4);
+    const LaneUInts loaded = {w[0], w[1], w[2], w[3]};
+    words[n] = (LaneInts)(at_end ? loaded >> (LaneUInts)(8 * past) : loaded);
+  }
+  if (lanes != 0xF) {  // the lanes a call does not sample (a partial quad's last call)
+    const LaneInts keep = {-std::int32_t(lanes & 1), -std::int32_t((lanes >> 1) & 1), -std::int32_t((lanes >> 2) & 1),
+                           -std::int32_t((lanes >> 3) & 1)};
+    for (LaneInts& w : words) w &= keep;
   }
   return true;
 }
@@ -124,7 +146,7 @@ Lanes channel(const LaneInts& words, int c) { return __builtin_convertvector((wo
 template <int Channels>
 QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes) {
   std::array<LaneInts, 4> words;
-  if (!(one_level && lanes == 0xF && one_level_words(*level[0], f, words))) {
+  if (!lane_words(level, one_level, f, lanes, words)) {
     words = {texel_words(level, f.i0, f.j0, lanes), texel_words(level, f.i1, f.j0, lanes),
              texel_words(level, f.i0, f.j1, lanes), texel_words(level, f.i1, f.j1, lanes)};
   }
