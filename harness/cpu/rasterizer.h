@@ -117,12 +117,15 @@ inline std::pair<std::int64_t, std::int64_t> coverable_quads(const std::array<st
   return {n0, std::max(n0, n1)};
 }
 
-// Bit k: fragment k of the quad at (x, y) lies inside rect.
-inline unsigned quad_inside(const PixelRect& rect, int x, int y) {
+// Bits k of the fragments of the quad at (x, y) whose column, or row, lies
+// inside rect; a fragment is inside rect if both of its are.
+inline unsigned quad_columns_inside(const PixelRect& rect, int x) {
   auto in = [](int p, int lo, int hi) { return p >= lo && p < hi; };
-  const unsigned columns = (in(x, rect.x0, rect.x1) ? 0x5u : 0u) | (in(x + 1, rect.x0, rect.x1) ? 0xAu : 0u);
-  const unsigned rows = (in(y, rect.y0, rect.y1) ? 0x3u : 0u) | (in(y + 1, rect.y0, rect.y1) ? 0xCu : 0u);
-  return columns & rows;
+  return (in(x, rect.x0, rect.x1) ? 0x5u : 0u) | (in(x + 1, rect.x0, rect.x1) ? 0xAu : 0u);
+}
+inline unsigned quad_rows_inside(const PixelRect& rect, int y) {
+  auto in = [](int p, int lo, int hi) { return p >= lo && p < hi; };
+  return (in(y, rect.y0, rect.y1) ? 0x3u : 0u) | (in(y + 1, rect.y0, rect.y1) ? 0xCu : 0u);
 }
 
 // Calls visit(const Quad&) for each quad of `rect` (even-aligned) that has a
@@ -152,16 +155,21 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
   // integral doubles along a row): the same numbers as evaluating each
   // centre afresh. Each row skips the quads that no edge test can pass
   // (large backdrop triangles' bounds cover many tiles they do not touch).
+  std::array<double, 3> quad_step{};  // edge i from one quad to the next along a row (exact)
+  for (int i = 0; i < 3; ++i) quad_step[i] = static_cast<double>(2 * step_x[i]);
   Quad q;
   std::array<std::int64_t, 3> row = base;  // at (q.x, q.y) = (qx0, q.y)
   for (q.y = qy0; q.y < y1; q.y += 2) {
     const auto [n0, n1] = coverable_quads(row, step_x, slack, quads_per_row);
+    const unsigned rows = quad_rows_inside(rect, q.y);
     for (int i = 0; i < 3; ++i) q.edge[i] = static_cast<double>(row[i] + n0 * 2 * step_x[i]) + lane_offset[i];
     for (q.x = qx0 + static_cast<int>(2 * n0); q.x < qx0 + 2 * n1; q.x += 2) {
       const LaneMask covered = (q.edge[0] > above[0]) & (q.edge[1] > above[1]) & (q.edge[2] > above[2]);
-      q.mask = lane_bits(covered) & quad_inside(rect, q.x, q.y);
+      // Only a row's first and last quads can reach past rect (odd x0, x1).
+      const bool inner = q.x >= rect.x0 && q.x + 1 < rect.x1;
+      q.mask = lane_bits(covered) & rows & (inner ? 0xFu : quad_columns_inside(rect, q.x));
       if (q.mask != 0) visit(q);
-      for (int i = 0; i < 3; ++i) q.edge[i] += static_cast<double>(2 * step_x[i]);
+      for (int i = 0; i < 3; ++i) q.edge[i] += quad_step[i];
     }
     for (int i = 0; i < 3; ++i) row[i] += 2 * step_y[i];
   }
