@@ -97,12 +97,11 @@ LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, un
 // 32-bit loads (on this project's AMD machine they measured 3 to 5% faster
 // per frame than four AVX2 gathers). A texel in a level's last 3 bytes (an
 // RGB level's last texel) is loaded from up to 3 bytes earlier and shifted
-// down, so the bytes past the level's end read 0. Lanes not in `lanes` are
-// loaded too (their indices are in range of their levels as well) and then
-// read 0. False for a level under 4 bytes or of 2^30 bytes or more:
-// texel_words reads those.
-bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes,
-                std::array<LaneInts, 4>& words) {
+// down, so the bytes past the level's end read 0. Every lane is loaded,
+// sampled or not (their indices are in range of their levels as well):
+// filter_chosen gives the lanes not sampled 0 in the end. False for a level
+// under 4 bytes or of 2^30 bytes or more: texel_words reads those.
+bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, std::array<LaneInts, 4>& words) {
   using LaneUInts = std::uint32_t __attribute__((vector_size(kLanes * sizeof(std::uint32_t))));
   const std::int32_t channels = level[0]->channels;  // the same in every lane (one texture)
   LaneInts row{}, last{};
@@ -130,11 +129,6 @@ bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, uns
     const LaneUInts loaded = {w[0], w[1], w[2], w[3]};
     words[n] = (LaneInts)(at_end ? loaded >> (LaneUInts)(8 * past) : loaded);
   }
-  if (lanes != 0xF) {  // the lanes a call does not sample (a partial quad's last call)
-    const LaneInts keep = {-std::int32_t(lanes & 1), -std::int32_t((lanes >> 1) & 1), -std::int32_t((lanes >> 2) & 1),
-                           -std::int32_t((lanes >> 3) & 1)};
-    for (LaneInts& w : words) w &= keep;
-  }
   return true;
 }
 
@@ -146,7 +140,7 @@ Lanes channel(const LaneInts& words, int c) { return __builtin_convertvector((wo
 template <int Channels>
 QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes) {
   std::array<LaneInts, 4> words;
-  if (!lane_words(level, one_level, f, lanes, words)) {
+  if (!lane_words(level, one_level, f, words)) {
     words = {texel_words(level, f.i0, f.j0, lanes), texel_words(level, f.i1, f.j0, lanes),
              texel_words(level, f.i0, f.j1, lanes), texel_words(level, f.i1, f.j1, lanes)};
   }
