@@ -1,8 +1,23 @@
 #include "util/worker_pool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace sheen {
+namespace {
+
+// Spins until done() or `limit` has passed; true if done() came first.
+template <class Done>
+bool spin_until(Done&& done, std::chrono::microseconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  for (int i = 0;; ++i) {
+    if (done()) return true;
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int workers) {
   for (int i = 1; i <= workers; ++i) threads_.emplace_back([this, i] { work(i); });
@@ -29,6 +44,7 @@ void WorkerPool::run(int threads, const std::function<void(int)>& job) {
   }
   if (helpers > 0) wake_.notify_all();
   job(0);
+  spin_until([this] { return pending_.load() == 0; }, kSpin);
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
   job_ = nullptr;
@@ -38,6 +54,9 @@ void WorkerPool::work(int index) {
   std::uint64_t seen = 0;
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
+    lock.unlock();
+    spin_until([&] { return quit_.load() || generation_.load() != seen; }, kSpin);
+    lock.lock();
     wake_.wait(lock, [&] { return quit_ || generation_ != seen; });
     if (quit_) return;
     seen = generation_;

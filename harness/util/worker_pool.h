@@ -6,6 +6,8 @@
 // one pool and passes it in (CpuRenderOptions::pool). Nothing is global:
 // without a pool, run_on_threads (parallel.h) starts threads as before.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -37,14 +39,20 @@ class WorkerPool {
  private:
   void work(int index);
 
+  // Before sleeping on a condition variable, a worker waits this long for
+  // the next run and the caller this long for the workers (yielding):
+  // runs follow each other within about 0.1 ms (geometry, tiles, the next
+  // frame), and waking a sleeping thread on an idle vCPU cost more.
+  static constexpr std::chrono::microseconds kSpin{200};
+
   std::mutex run_mutex_;  // serialises run()
-  std::mutex mutex_;
+  std::mutex mutex_;      // guards the fields below (the atomics are also read without it)
   std::condition_variable wake_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  std::uint64_t generation_ = 0;  // one per run
-  int taking_part_ = 0;           // job indices of this run: 1 .. taking_part_ - 1 on workers
-  int pending_ = 0;               // workers of this run not yet finished
-  bool quit_ = false;
+  std::atomic<std::uint64_t> generation_ = 0;  // one per run
+  int taking_part_ = 0;                        // job indices of this run: 1 .. taking_part_ - 1 on workers
+  std::atomic<int> pending_ = 0;               // workers of this run not yet finished
+  std::atomic<bool> quit_ = false;
   std::vector<std::thread> threads_;
 };
 
