@@ -32,6 +32,13 @@ glm::vec4 stored_color(OutputFormat format, const glm::dvec4& color);
 
 class TileTarget {
  public:
+  // A quad at even window (x, y) and its place in the tile, found once for
+  // the quad's depth test and writes.
+  struct QuadPos {
+    int x = 0, y = 0;
+    std::size_t offset = 0;
+  };
+
   // Clears the window rectangle [x0, x1) x [y0, y1) (at most kTileSize
   // square) to `clear` (a stored colour) and depth 1, and targets it.
   void begin(OutputFormat format, int x0, int y0, int x1, int y1, const glm::vec4& clear);
@@ -41,13 +48,14 @@ class TileTarget {
   double depth(int x, int y) const { return depth_[offset(x, y)]; }
   // Fragment k of the 2x2 quad at even (x, y), relative to fragment 0.
   std::size_t lane_offset(int k) const { return static_cast<std::size_t>(k & 1) + (k >> 1) * static_cast<std::size_t>(stride_); }
+  QuadPos quad_pos(int x, int y) const { return {x, y, offset(x, y)}; }
   // The depths of the quad's fragments, lane k = fragment k (lanes outside
   // the rectangle read 1); and the `fragments` (bit k) of them set to `depth`.
-  Lanes quad_depth(int x, int y) const;
-  void set_quad_depth(int x, int y, unsigned fragments, const Lanes& depth);
-  // The fragments (bit k) of the 2x2 quad at even (x, y): fragment k's RGBA
-  // is lane k of rgba (lanes.h).
-  void write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba);
+  Lanes quad_depth(const QuadPos& q) const;
+  void set_quad_depth(const QuadPos& q, unsigned fragments, const Lanes& depth);
+  // The fragments (bit k) of the 2x2 quad: fragment k's RGBA is lane k of
+  // rgba (lanes.h).
+  void write_quad_color(const QuadPos& q, unsigned fragments, const std::array<Lanes, 4>& rgba);
 
   int x0() const { return x0_; }
   int y0() const { return y0_; }
@@ -113,7 +121,7 @@ inline LaneFloats stored_lanes(OutputFormat format, const Lanes& v) {
 
 }  // namespace detail
 
-inline void TileTarget::write_quad_color(int x, int y, unsigned fragments, const std::array<Lanes, 4>& rgba) {
+inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, const std::array<Lanes, 4>& rgba) {
   std::array<detail::LaneFloats, 4> c;
   for (int i = 0; i < 4; ++i) c[i] = detail::stored_lanes(format_, rgba[i]);
   // Transposed: lane k's RGBA together, one store per pixel.
@@ -124,7 +132,7 @@ inline void TileTarget::write_quad_color(int x, int y, unsigned fragments, const
   const std::array<detail::LaneFloats, kLanes> pixels = {
       __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
       __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
-  float* const quad = &color_[4 * offset(x, y)];
+  float* const quad = &color_[4 * q.offset];
   if (fragments == 0xF) {  // the whole quad (most): stores without tests
     for (int k = 0; k < kLanes; ++k) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(detail::LaneFloats));
     return;
@@ -134,18 +142,18 @@ inline void TileTarget::write_quad_color(int x, int y, unsigned fragments, const
   }
 }
 
-inline Lanes TileTarget::quad_depth(int x, int y) const {
-  const double* quad = &depth_[offset(x, y)];
-  if (x + 1 < x1_ && y + 1 < y1_) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
+inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
+  const double* quad = &depth_[q.offset];
+  if (q.x + 1 < x1_ && q.y + 1 < y1_) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
   Lanes d = broadcast(1.0);  // at the rectangle's odd right or top edge
   for (int k = 0; k < kLanes; ++k) {
-    if (x + (k & 1) < x1_ && y + (k >> 1) < y1_) d[k] = quad[lane_offset(k)];
+    if (q.x + (k & 1) < x1_ && q.y + (k >> 1) < y1_) d[k] = quad[lane_offset(k)];
   }
   return d;
 }
 
-inline void TileTarget::set_quad_depth(int x, int y, unsigned fragments, const Lanes& depth) {
-  double* quad = &depth_[offset(x, y)];
+inline void TileTarget::set_quad_depth(const QuadPos& q, unsigned fragments, const Lanes& depth) {
+  double* quad = &depth_[q.offset];
   if (fragments == 0xF) {
     for (int k = 0; k < kLanes; ++k) quad[lane_offset(k)] = depth[k];
     return;

@@ -8,7 +8,7 @@ namespace {
 // A quad as the primitive hands it over: which fragments are covered, their
 // depths, and the (up to three) vertices whose varyings are interpolated.
 struct QuadInput {
-  int x = 0, y = 0;
+  TileTarget::QuadPos at;
   unsigned mask = 0;
   Lanes depth{};
   std::array<std::uint32_t, 3> id{};
@@ -16,7 +16,7 @@ struct QuadInput {
 
 // 17.3.4: the covered fragments whose depth is less than the stored one.
 unsigned depth_test(const QuadInput& q, const TileTarget& target) {
-  return q.mask & lane_bits(q.depth < target.quad_depth(q.x, q.y));
+  return q.mask & lane_bits(q.depth < target.quad_depth(q.at));
 }
 
 // The twin on the quad's four fragments with vertex weights `weights`;
@@ -28,8 +28,8 @@ void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const Qua
               draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, draw.fragment->varyings,
               varyings.data());
   const glsl_quad::vec4 color = run_fragment_twin(draw, varyings, passed, textures);
-  target.write_quad_color(q.x, q.y, passed, {color.x, color.y, color.z, color.w});
-  target.set_quad_depth(q.x, q.y, passed, q.depth);
+  target.write_quad_color(q.at, passed, {color.x, color.y, color.z, color.w});
+  target.set_quad_depth(q.at, passed, q.depth);
 }
 
 }  // namespace
@@ -46,7 +46,7 @@ glsl_quad::vec4 run_fragment_twin(const DrawState& draw, const QuadVaryings& var
 void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw, TileTarget& target,
                 QuadTextures& textures, VaryingScratch& varyings) {
   const QuadWeights abc = barycentric(t, quad);
-  const QuadInput q{quad.x, quad.y, quad.mask, window_depth(t, abc), t.id};
+  const QuadInput q{target.quad_pos(quad.x, quad.y), quad.mask, window_depth(t, abc), t.id};
   const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
   shade(q, passed, draw, perspective_weights(t, abc), target, textures, varyings);
@@ -56,7 +56,8 @@ void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const 
                      TileTarget& target, QuadTextures& textures, VaryingScratch& varyings) {
   Lanes t{};
   for (int k = 0; k < kLanes; ++k) t[k] = line_parameter(line, x + (k & 1), y + (k >> 1));
-  const QuadInput q{x, y, mask, (1.0 - t) * line.a.z + t * line.b.z, {line.id[0], line.id[1], line.id[0]}};
+  const QuadInput q{target.quad_pos(x, y), mask, (1.0 - t) * line.a.z + t * line.b.z,
+                    {line.id[0], line.id[1], line.id[0]}};
   const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
   // 14.5.1: ((1 - t) f_a / w_a + t f_b / w_b) / ((1 - t) / w_a + t / w_b).
