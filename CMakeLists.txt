@@ -37,6 +37,17 @@ if(SHEEN_AVX2)
     add_compile_options(-mavx2)
   endif()
 endif()
+# AVX-512 (F, VL, DQ, BW) where the build machine has it: two quads per lane
+# vector (harness/cpu/lanes.h); the same bits as AVX2 or SSE2.
+option(SHEEN_AVX512 "Build with AVX-512 if the build machine supports it" ON)
+if(SHEEN_AVX2 AND SHEEN_HOST_HAS_AVX2 AND SHEEN_AVX512)
+  set(CMAKE_REQUIRED_FLAGS "-mavx512f -mavx512vl -mavx512dq -mavx512bw")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512vl\") && __builtin_cpu_supports(\"avx512dq\") && __builtin_cpu_supports(\"avx512bw\") ? 0 : 1; }" SHEEN_HOST_HAS_AVX512)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(SHEEN_HOST_HAS_AVX512)
+    add_compile_options(-mavx512f -mavx512vl -mavx512dq -mavx512bw)
+  endif()
+endif()
 if(NOT SHEEN_HOST_HAS_AVX2)
   add_compile_options(-Wno-psabi)  # 32-byte lane vectors passed without AVX: an ABI note, not a problem
 endif()

@@ -23,7 +23,9 @@ void stream_row(float* dst, const float* src, std::size_t n) {
 
 glm::vec4 stored_color(OutputFormat format, const glm::dvec4& color) {
   // One lane per channel.
-  const detail::LaneFloats c = detail::stored_lanes(format, Lanes{color.r, color.g, color.b, color.a});
+  Lanes v{};
+  v[0] = color.r, v[1] = color.g, v[2] = color.b, v[3] = color.a;
+  const detail::LaneFloats c = detail::stored_lanes(format, v);
   return {c[0], c[1], c[2], c[3]};
 }
 

@@ -47,7 +47,7 @@ class TileTarget {
   double& depth(int x, int y) { return depth_[offset(x, y)]; }
   double depth(int x, int y) const { return depth_[offset(x, y)]; }
   // Fragment k of the 2x2 quad at even (x, y), relative to fragment 0.
-  std::size_t lane_offset(int k) const { return static_cast<std::size_t>(k & 1) + (k >> 1) * static_cast<std::size_t>(stride_); }
+  std::size_t lane_offset(int k) const { return static_cast<std::size_t>(lane_dx(k)) + lane_dy(k) * static_cast<std::size_t>(stride_); }
   QuadPos quad_pos(int x, int y) const { return {x, y, offset(x, y)}; }
   // The depths of the quad's fragments, lane k = fragment k (lanes outside
   // the rectangle read 1); and the `fragments` (bit k) of them set to `depth`.
@@ -124,37 +124,51 @@ inline LaneFloats stored_lanes(OutputFormat format, const Lanes& v) {
 inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, const std::array<Lanes, 4>& rgba) {
   std::array<detail::LaneFloats, 4> c;
   for (int i = 0; i < 4; ++i) c[i] = detail::stored_lanes(format_, rgba[i]);
-  // Transposed: lane k's RGBA together, one store per pixel.
-  const detail::LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
-  const detail::LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
-  const detail::LaneFloats rg23 = __builtin_shuffle(c[0], c[1], LaneInts{2, 6, 3, 7});
-  const detail::LaneFloats ba23 = __builtin_shuffle(c[2], c[3], LaneInts{2, 6, 3, 7});
-  const std::array<detail::LaneFloats, kLanes> pixels = {
-      __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
-      __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
   float* const quad = &color_[4 * q.offset];
-  if (fragments == 0xF) {  // the whole quad (most): stores without tests
-    for (int k = 0; k < kLanes; ++k) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(detail::LaneFloats));
+  if constexpr (kLanes == 4) {  // transposed by shuffles: one store per pixel
+    const detail::LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
+    const detail::LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
+    const detail::LaneFloats rg23 = __builtin_shuffle(c[0], c[1], LaneInts{2, 6, 3, 7});
+    const detail::LaneFloats ba23 = __builtin_shuffle(c[2], c[3], LaneInts{2, 6, 3, 7});
+    const std::array<detail::LaneFloats, kLanes> pixels = {
+        __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
+        __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
+    for (int k = 0; k < kLanes; ++k) {
+      if (fragments == kAllLanes || (fragments & (1u << k))) {  // the whole quad (most): no tests
+        std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(pixels[k]));
+      }
+    }
+    return;
+  }
+  std::array<std::array<float, 4>, kLanes> pixels;  // lane k's RGBA together
+  for (int k = 0; k < kLanes; ++k) pixels[k] = {c[0][k], c[1][k], c[2][k], c[3][k]};
+  if (fragments == kAllLanes) {  // the whole block (most): stores without tests
+    for (int k = 0; k < kLanes; ++k) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(pixels[k]));
     return;
   }
   for (int k = 0; k < kLanes; ++k) {
-    if (fragments & (1u << k)) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(detail::LaneFloats));
+    if (fragments & (1u << k)) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(pixels[k]));
   }
 }
 
 inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
   const double* quad = &depth_[q.offset];
-  if (q.x + 1 < x1_ && q.y + 1 < y1_) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
-  Lanes d = broadcast(1.0);  // at the rectangle's odd right or top edge
+  if (q.x + kBlockPixels - 1 < x1_ && q.y + 1 < y1_) {
+    if constexpr (kLanes == 4) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
+    Lanes d;
+    for (int k = 0; k < kLanes; ++k) d[k] = quad[lane_offset(k)];
+    return d;
+  }
+  Lanes d = broadcast(1.0);  // lanes outside the rectangle (its right or top edge)
   for (int k = 0; k < kLanes; ++k) {
-    if (q.x + (k & 1) < x1_ && q.y + (k >> 1) < y1_) d[k] = quad[lane_offset(k)];
+    if (q.x + lane_dx(k) < x1_ && q.y + lane_dy(k) < y1_) d[k] = quad[lane_offset(k)];
   }
   return d;
 }
 
 inline void TileTarget::set_quad_depth(const QuadPos& q, unsigned fragments, const Lanes& depth) {
   double* quad = &depth_[q.offset];
-  if (fragments == 0xF) {
+  if (fragments == kAllLanes) {
     for (int k = 0; k < kLanes; ++k) quad[lane_offset(k)] = depth[k];
     return;
   }

@@ -14,11 +14,14 @@ namespace {
 using LaneLevels = std::array<const Image8*, kLanes>;
 
 Lanes lane_widths(const LaneLevels& level) {
-  return Lanes{double(level[0]->width), double(level[1]->width), double(level[2]->width), double(level[3]->width)};
+  Lanes r;
+  for (int k = 0; k < kLanes; ++k) r[k] = double(level[k]->width);
+  return r;
 }
 Lanes lane_heights(const LaneLevels& level) {
-  return Lanes{double(level[0]->height), double(level[1]->height), double(level[2]->height),
-               double(level[3]->height)};
+  Lanes r;
+  for (int k = 0; k < kLanes; ++k) r[k] = double(level[k]->height);
+  return r;
 }
 
 // weight8 per lane.
@@ -112,8 +115,8 @@ bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, std
     last[k] = static_cast<std::int32_t>(size) - 4;  // the last offset a 32-bit load can start at
   }
   if (one_level) {
-    row = LaneInts{row[0], row[0], row[0], row[0]};
-    last = LaneInts{last[0], last[0], last[0], last[0]};
+    row = LaneInts{} + row[0];
+    last = LaneInts{} + last[0];
   }
   const LaneInts row0 = __builtin_convertvector(f.j0, LaneInts) * row, row1 = __builtin_convertvector(f.j1, LaneInts) * row;
   const LaneInts col0 = __builtin_convertvector(f.i0, LaneInts) * channels;
@@ -126,7 +129,8 @@ bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, std
     const LaneInts start = offset[n] - past;
     std::array<std::uint32_t, kLanes> w;
     for (int k = 0; k < kLanes; ++k) std::memcpy(&w[k], level[k]->pixels.data() + start[k], 4);
-    const LaneUInts loaded = {w[0], w[1], w[2], w[3]};
+    LaneUInts loaded;
+    std::memcpy(&loaded, w.data(), sizeof(loaded));
     words[n] = (LaneInts)(at_end ? loaded >> (LaneUInts)(8 * past) : loaded);
   }
   return true;
@@ -158,7 +162,8 @@ QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, uns
 template <Wrap W, bool Weights8>
 QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes, int channels) {
   // Every lane on one level: a 2D call at one level of detail, a cube quad inside one face.
-  const bool one_level = level[1] == level[0] && level[2] == level[0] && level[3] == level[0];
+  bool one_level = true;
+  for (int k = 1; k < kLanes; ++k) one_level = one_level && level[k] == level[0];
   const Lanes width = one_level ? broadcast(level[0]->width) : lane_widths(level);
   const Lanes height = one_level ? broadcast(level[0]->height) : lane_heights(level);
   const Footprint f = footprint<W, Weights8>(width, height, st[0], st[1]);
@@ -301,7 +306,7 @@ bool magnified_by_bound(const LaneFaceAxes& a, const LaneFaceAxes& dx, const Lan
     bound = max(sx * sx + tx * tx, sy * sy + ty * ty);
   }
   const Lanes ma2 = a.ma * a.ma;
-  return lane_bits((bound < 0.999 * (4.0 * ma2)) & (ma2 > 0x1p-900)) == 0xF;
+  return lane_bits((bound < 0.999 * (4.0 * ma2)) & (ma2 > 0x1p-900)) == kAllLanes;
 }
 
 // texture_sampler.cpp's filter_lambda per lane (lod_argument, then the
@@ -331,15 +336,29 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
 }  // namespace
 
 [[gnu::flatten]] QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st,
-                                                  double lambda, unsigned lanes, TextureModel model, int channels) {
+                                                  const std::array<double, kQuads>& lambda, unsigned lanes,
+                                                  TextureModel model, int channels) {
   LevelChoice c;
-  choose_level(mips, lambda, 0, model, c);  // one lambda: every lane alike
-  for (int k = 1; k < kLanes; ++k) {
-    c.fine[k] = c.fine[0];
-    c.coarse[k] = c.coarse[0];
+  if constexpr (kQuads == 1) {  // one lambda: every lane alike
+    choose_level(mips, lambda[0], 0, model, c);
+    for (int k = 1; k < kLanes; ++k) {
+      c.fine[k] = c.fine[0];
+      c.coarse[k] = c.coarse[0];
+    }
+    c.frac = broadcast(c.frac[0]);
+    c.blended = c.blended[0] ? ~LaneMask{} : LaneMask{};
+    return filter_chosen(c, wrap, st, lanes, model, channels);
   }
-  c.frac = broadcast(c.frac[0]);
-  c.blended = c.blended[0] ? ~LaneMask{} : LaneMask{};
+  for (int q = 0; q < kQuads; ++q) {  // one lambda per quad: its lanes alike
+    const int first = q * kQuadLanes;
+    choose_level(mips, lambda[static_cast<std::size_t>(q)], first, model, c);
+    for (int k = first + 1; k < first + kQuadLanes; ++k) {
+      c.fine[k] = c.fine[first];
+      c.coarse[k] = c.coarse[first];
+      c.frac[k] = c.frac[first];
+      c.blended[k] = c.blended[first];
+    }
+  }
   return filter_chosen(c, wrap, st, lanes, model, channels);
 }
 
@@ -351,14 +370,14 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
                             lane_widths(level0), lane_heights(level0), model);
 }
 
-[[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const glm::dvec3& ddx,
-                                             const glm::dvec3& ddy, unsigned lanes, TextureModel model, int channels) {
+[[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const QuadCoord3& ddx,
+                                             const QuadCoord3& ddy, unsigned lanes, TextureModel model, int channels) {
   const LaneFaces faces = select_faces(r);
   const LaneFaceAxes a = face_axes(faces, r[0], r[1], r[2]);
   const LaneMask on_axis = a.ma == 0.0;  // the zero vector: the face's centre
   const QuadCoord2 st = {select(on_axis, broadcast(0.5), 0.5 * (a.sc / a.ma + 1.0)),
                          select(on_axis, broadcast(0.5), 0.5 * (a.tc / a.ma + 1.0))};
-  const LaneFaceAxes ax = face_axes(faces, ddx), ay = face_axes(faces, ddy);
+  const LaneFaceAxes ax = face_axes(faces, ddx[0], ddx[1], ddx[2]), ay = face_axes(faces, ddy[0], ddy[1], ddy[2]);
   const LaneLevels level0 = face_levels0(mips, faces);
   const Lanes width = lane_widths(level0), height = lane_heights(level0);
   LevelChoice c;

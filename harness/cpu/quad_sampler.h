@@ -17,14 +17,16 @@
 
 namespace sheen::cpu {
 
-// Lane k: sample_mipmapped(mips, wrap, (s[k], t[k]), lambda, model). One
-// level of detail for the quad, as a 2D call has.
-QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st, double lambda,
-                                unsigned lanes, TextureModel model = TextureModel::exact, int channels = 4);
+// Lane k: sample_mipmapped(mips, wrap, (s[k], t[k]), lambda[k / 4], model).
+// One level of detail per quad, as a 2D call has.
+QuadColor sample_mipmapped_quad(const MipChain& mips, Wrap wrap, const QuadCoord2& st,
+                                const std::array<double, kQuads>& lambda, unsigned lanes,
+                                TextureModel model = TextureModel::exact, int channels = 4);
 
-// Lane k: sample_cube(mips, direction of lane k, ddx, ddy, model).
-QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& direction, const glm::dvec3& ddx,
-                           const glm::dvec3& ddy, unsigned lanes, TextureModel model = TextureModel::exact,
+// Lane k: sample_cube(mips, direction of lane k, ddx and ddy of lane k (its
+// quad's derivatives), model).
+QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& direction, const QuadCoord3& ddx,
+                           const QuadCoord3& ddy, unsigned lanes, TextureModel model = TextureModel::exact,
                            int channels = 4);
 
 // True only if no lane of sample_cube_quad(mips, direction, ddx, ddy, ...,

@@ -55,7 +55,7 @@ void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
                      TileTarget& target, QuadTextures& textures, VaryingScratch& varyings) {
   Lanes t{};
-  for (int k = 0; k < kLanes; ++k) t[k] = line_parameter(line, x + (k & 1), y + (k >> 1));
+  for (int k = 0; k < kLanes; ++k) t[k] = line_parameter(line, x + lane_dx(k), y + lane_dy(k));
   const QuadInput q{target.quad_pos(x, y), mask, (1.0 - t) * line.a.z + t * line.b.z,
                     {line.id[0], line.id[1], line.id[0]}};
   const unsigned passed = depth_test(q, target);

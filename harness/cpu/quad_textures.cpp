@@ -13,13 +13,30 @@ namespace {
 
 // Lane k's coordinates as one vector.
 glm::dvec2 lane(const QuadCoord2& c, int k) { return {c[0][k], c[1][k]}; }
-glm::dvec3 lane(const QuadCoord3& c, int k) { return {c[0][k], c[1][k], c[2][k]}; }
 
 // Coarse derivatives, one per quad (rasterizer.h's fragment order).
 template <class Coord>
-auto ddx(const Coord& c, double scale) { return (lane(c, 1) - lane(c, 0)) * scale; }
+auto ddx(const Coord& c, int quad, double scale) {
+  return (lane(c, quad * kQuadLanes + 1) - lane(c, quad * kQuadLanes)) * scale;
+}
 template <class Coord>
-auto ddy(const Coord& c, double scale) { return (lane(c, 2) - lane(c, 0)) * scale; }
+auto ddy(const Coord& c, int quad, double scale) {
+  return (lane(c, quad * kQuadLanes + 2) - lane(c, quad * kQuadLanes)) * scale;
+}
+
+// Each quad's coarse derivatives of c in its lanes: fragment 1 - fragment 0
+// and fragment 2 - fragment 0, times scale (the same operations as ddx and
+// ddy above).
+QuadCoord3 quad_ddx_lanes(const QuadCoord3& c, double scale) {
+  QuadCoord3 r;
+  for (int i = 0; i < 3; ++i) r[i] = (quad_lane<1>(c[i]) - quad_lane<0>(c[i])) * scale;
+  return r;
+}
+QuadCoord3 quad_ddy_lanes(const QuadCoord3& c, double scale) {
+  QuadCoord3 r;
+  for (int i = 0; i < 3; ++i) r[i] = (quad_lane<2>(c[i]) - quad_lane<0>(c[i])) * scale;
+  return r;
+}
 
 }  // namespace
 
@@ -43,15 +60,19 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) 
   if (mips == nullptr) fail("2D texture unit not bound");
   // One level of detail serves the four fragments.
   const Image8& level0 = mips->levels[0];
-  const double lambda = filter_lambda({level0.width, level0.height}, ddx(st, derivative_scale_),
-                                      ddy(st, derivative_scale_), model_);
+  std::array<double, kQuads> lambda;
+  for (int q = 0; q < kQuads; ++q) {
+    lambda[q] = filter_lambda({level0.width, level0.height}, ddx(st, q, derivative_scale_),
+                              ddy(st, q, derivative_scale_), model_);
+  }
   return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_, channels);
 }
 
 QuadColor QuadTextures::textureCube(int /*unit*/, const QuadCoord3& direction, int channels) {
   const unsigned fragments = next_call_fragments();
   if (textures_->cube == nullptr) fail("cube map unit not bound");  // the only cube unit
-  const glm::dvec3 dx = ddx(direction, derivative_scale_), dy = ddy(direction, derivative_scale_);
+  const QuadCoord3 dx = quad_ddx_lanes(direction, derivative_scale_);
+  const QuadCoord3 dy = quad_ddy_lanes(direction, derivative_scale_);
   return sample_cube_quad(*textures_->cube, direction, dx, dy, fragments, model_, channels);
 }
 

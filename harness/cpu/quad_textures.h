@@ -35,7 +35,7 @@ using QuadCoord2 = std::array<Lanes, 2>;
 using QuadCoord3 = std::array<Lanes, 3>;
 
 // Fragments 0, 1, 2 give every texture call's derivatives.
-inline constexpr unsigned kDerivativeFragments = 0x7;
+inline constexpr unsigned kDerivativeFragments = kQuads == 2 ? 0x77u : 0x7u;  // of each quad (lanes.h)
 
 class QuadTextures {
  public:

@@ -61,16 +61,18 @@ std::optional<RasterTriangle> setup_triangle(const std::array<WindowVertex, 3>& 
                                              const std::array<std::uint32_t, 3>& id, int width,
                                              int height);
 
-// A 2x2 quad at even (x, y). Fragment k is pixel (x + (k & 1), y + (k >> 1)):
-// 0 and 1 on the lower row, 2 and 3 on the upper one. Lane k of edge[i]
-// (lanes.h) is edge function i at the centre of fragment k (so its
-// barycentric coordinate i is edge[i][k] / area2); it is defined for helper
-// fragments too. The edge values are integers below 2^53 in magnitude
+// A block of kQuads 2x2 quads side by side at (x, y), x a multiple of
+// kBlockPixels, y even (lanes.h). In each quad fragment f is pixel
+// (x' + (f & 1), y + (f >> 1)): 0 and 1 on the lower row, 2 and 3 on the
+// upper one; lane k is fragment k % 4 of quad k / 4 (lane_dx, lane_dy).
+// Lane k of edge[i] is edge function i at the centre of lane k's fragment
+// (so its barycentric coordinate i is edge[i][k] / area2); it is defined for
+// helper fragments too. The edge values are integers below 2^53 in magnitude
 // (window coordinates inside the guard band, centres inside a viewport of at
 // most 16384 pixels: |e| < 2^52.4), so the doubles hold them exactly.
 struct Quad {
   int x = 0, y = 0;
-  unsigned mask = 0;  // bit k: fragment k is covered and inside the rectangle
+  unsigned mask = 0;  // bit k: lane k's fragment is covered and inside the rectangle
   std::array<Lanes, 3> edge{};
 };
 
@@ -92,53 +94,57 @@ inline bool covers(const RasterTriangle& t, const std::array<std::int64_t, 3>& e
   return true;
 }
 
-// The quads [n0, n1) of a row that can have a covered fragment, n counting
-// quads from the row's first. Edge i at quad n's fragment 0 is
-// row[i] + n * 2 step_x[i]; the quad's largest value of it adds `slack[i]`
-// (the positive steps). Where that largest value is negative for some edge
-// no fragment of the quad is covered, so leaving such quads out visits
-// exactly the quads with a non-empty mask. Exact integer arithmetic.
+// The blocks [n0, n1) of a row that can have a covered fragment, n counting
+// blocks from the row's first. Edge i at block n's lane 0 is
+// row[i] + n * step[i]; the block's largest value of it adds `slack[i]`.
+// Where that largest value is negative for some edge no fragment of the
+// block is covered, so leaving such blocks out visits exactly the blocks
+// with a non-empty mask. Exact integer arithmetic.
 inline std::pair<std::int64_t, std::int64_t> coverable_quads(const std::array<std::int64_t, 3>& row,
-                                                             const std::array<std::int64_t, 3>& step_x,
+                                                             const std::array<std::int64_t, 3>& step,
                                                              const std::array<std::int64_t, 3>& slack,
                                                              std::int64_t count) {
   std::int64_t n0 = 0, n1 = count;
   for (int i = 0; i < 3; ++i) {
-    const std::int64_t top = row[i] + slack[i], step = 2 * step_x[i];  // top + n step >= 0 needed
-    if (step == 0) {
+    const std::int64_t top = row[i] + slack[i], s = step[i];  // top + n s >= 0 needed
+    if (s == 0) {
       if (top < 0) return {0, 0};
-    } else if (step > 0) {
-      n0 = std::max(n0, top >= 0 ? 0 : (-top + step - 1) / step);  // ceil(-top / step)
+    } else if (s > 0) {
+      n0 = std::max(n0, top >= 0 ? 0 : (-top + s - 1) / s);  // ceil(-top / s)
     } else {
       if (top < 0) return {0, 0};
-      n1 = std::min(n1, top / -step + 1);  // floor(top / -step) + 1
+      n1 = std::min(n1, top / -s + 1);  // floor(top / -s) + 1
     }
   }
   return {n0, std::max(n0, n1)};
 }
 
-// Bits k of the fragments of the quad at (x, y) whose column, or row, lies
+// Bits k of the lanes of the block at (x, y) whose column, or row, lies
 // inside rect; a fragment is inside rect if both of its are.
 inline unsigned quad_columns_inside(const PixelRect& rect, int x) {
-  auto in = [](int p, int lo, int hi) { return p >= lo && p < hi; };
-  return (in(x, rect.x0, rect.x1) ? 0x5u : 0u) | (in(x + 1, rect.x0, rect.x1) ? 0xAu : 0u);
+  unsigned bits = 0;
+  for (int k = 0; k < kLanes; ++k) bits |= (x + lane_dx(k) >= rect.x0 && x + lane_dx(k) < rect.x1) ? 1u << k : 0u;
+  return bits;
 }
 inline unsigned quad_rows_inside(const PixelRect& rect, int y) {
-  auto in = [](int p, int lo, int hi) { return p >= lo && p < hi; };
-  return (in(y, rect.y0, rect.y1) ? 0x3u : 0u) | (in(y + 1, rect.y0, rect.y1) ? 0xCu : 0u);
+  unsigned bits = 0;
+  for (int k = 0; k < kLanes; ++k) bits |= (y + lane_dy(k) >= rect.y0 && y + lane_dy(k) < rect.y1) ? 1u << k : 0u;
+  return bits;
 }
 
-// Calls visit(const Quad&) for each quad of `rect` (even-aligned) that has a
-// covered fragment, bottom to top, left to right.
+
+// Calls visit(const Quad&) for each block of kQuads quads of `rect` (at x a
+// multiple of kBlockPixels) that has a covered fragment, bottom to top, left
+// to right.
 template <class Visit>
 void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit) {
   const int x0 = std::max(rect.x0, t.bounds.x0), x1 = std::min(rect.x1, t.bounds.x1);
   const int y0 = std::max(rect.y0, t.bounds.y0), y1 = std::min(rect.y1, t.bounds.y1);
   if (x0 >= x1 || y0 >= y1) return;
-  const int qx0 = x0 & ~1, qy0 = y0 & ~1;
-  const std::int64_t quads_per_row = (x1 - qx0 + 1) / 2;
-  std::array<std::int64_t, 3> base{}, step_x{}, step_y{}, slack{};
-  std::array<Lanes, 3> lane_offset{};  // fragment k's edge values minus fragment 0's
+  const int qx0 = x0 & ~(kBlockPixels - 1), qy0 = y0 & ~1;
+  const std::int64_t blocks_per_row = (x1 - qx0 + kBlockPixels - 1) / kBlockPixels;
+  std::array<std::int64_t, 3> base{}, step_x{}, step_y{}, slack{}, block_step{};
+  std::array<Lanes, 3> lane_offset{};  // lane k's edge values minus lane 0's
   // covers() on integral edge values: e > 0, or e >= 0 where the edge owns
   // its ties, i.e. e > -1/2 (one comparison per edge).
   std::array<double, 3> above{};
@@ -146,30 +152,32 @@ void for_each_quad(const RasterTriangle& t, const PixelRect& rect, Visit&& visit
     base[i] = edge_at(t, i, qx0, qy0);
     step_x[i] = edge_at(t, i, qx0 + 1, qy0) - base[i];
     step_y[i] = edge_at(t, i, qx0, qy0 + 1) - base[i];
-    slack[i] = std::max<std::int64_t>(step_x[i], 0) + std::max<std::int64_t>(step_y[i], 0);
-    const double sx = static_cast<double>(step_x[i]), sy = static_cast<double>(step_y[i]);
-    lane_offset[i] = Lanes{0.0, sx, sy, sx + sy};
+    block_step[i] = kBlockPixels * step_x[i];
+    slack[i] = (kBlockPixels - 1) * std::max<std::int64_t>(step_x[i], 0) + std::max<std::int64_t>(step_y[i], 0);
+    for (int k = 0; k < kLanes; ++k) {
+      lane_offset[i][k] = static_cast<double>(lane_dx(k) * step_x[i] + lane_dy(k) * step_y[i]);
+    }
     above[i] = t.owns_ties[i] ? -0.5 : 0.0;
   }
   // Edge values are stepped by exact arithmetic (int64 along the rows, exact
   // integral doubles along a row): the same numbers as evaluating each
-  // centre afresh. Each row skips the quads that no edge test can pass
+  // centre afresh. Each row skips the blocks that no edge test can pass
   // (large backdrop triangles' bounds cover many tiles they do not touch).
-  std::array<double, 3> quad_step{};  // edge i from one quad to the next along a row (exact)
-  for (int i = 0; i < 3; ++i) quad_step[i] = static_cast<double>(2 * step_x[i]);
+  std::array<double, 3> step{};  // edge i from one block to the next along a row (exact)
+  for (int i = 0; i < 3; ++i) step[i] = static_cast<double>(block_step[i]);
   Quad q;
   std::array<std::int64_t, 3> row = base;  // at (q.x, q.y) = (qx0, q.y)
   for (q.y = qy0; q.y < y1; q.y += 2) {
-    const auto [n0, n1] = coverable_quads(row, step_x, slack, quads_per_row);
+    const auto [n0, n1] = coverable_quads(row, block_step, slack, blocks_per_row);
     const unsigned rows = quad_rows_inside(rect, q.y);
-    for (int i = 0; i < 3; ++i) q.edge[i] = static_cast<double>(row[i] + n0 * 2 * step_x[i]) + lane_offset[i];
-    for (q.x = qx0 + static_cast<int>(2 * n0); q.x < qx0 + 2 * n1; q.x += 2) {
+    for (int i = 0; i < 3; ++i) q.edge[i] = static_cast<double>(row[i] + n0 * block_step[i]) + lane_offset[i];
+    for (q.x = qx0 + static_cast<int>(kBlockPixels * n0); q.x < qx0 + kBlockPixels * n1; q.x += kBlockPixels) {
       const LaneMask covered = (q.edge[0] > above[0]) & (q.edge[1] > above[1]) & (q.edge[2] > above[2]);
-      // Only a row's first and last quads can reach past rect (odd x0, x1).
-      const bool inner = q.x >= rect.x0 && q.x + 1 < rect.x1;
-      q.mask = lane_bits(covered) & rows & (inner ? 0xFu : quad_columns_inside(rect, q.x));
+      // Only a row's first and last blocks can reach past rect.
+      const bool inner = q.x >= rect.x0 && q.x + kBlockPixels - 1 < rect.x1;
+      q.mask = lane_bits(covered) & rows & (inner ? kAllLanes : quad_columns_inside(rect, q.x));
       if (q.mask != 0) visit(q);
-      for (int i = 0; i < 3; ++i) q.edge[i] += quad_step[i];
+      for (int i = 0; i < 3; ++i) q.edge[i] += step[i];
     }
     for (int i = 0; i < 3; ++i) row[i] += 2 * step_y[i];
   }

@@ -14,10 +14,11 @@ void render_line(const RasterLine& line, const PixelRect& rect, const DrawState&
                  QuadTextures& textures, VaryingScratch& varyings, std::vector<glm::ivec2>& fragments) {
   line_fragments(line, rect, fragments);
   for (std::size_t i = 0; i < fragments.size();) {
-    const int qx = fragments[i].x & ~1, qy = fragments[i].y & ~1;
+    const int qx = fragments[i].x & ~(kBlockPixels - 1), qy = fragments[i].y & ~1;
     unsigned mask = 0;
-    for (; i < fragments.size() && (fragments[i].x & ~1) == qx && (fragments[i].y & ~1) == qy; ++i) {
-      mask |= 1u << ((fragments[i].x - qx) + 2 * (fragments[i].y - qy));
+    for (; i < fragments.size() && (fragments[i].x & ~(kBlockPixels - 1)) == qx && (fragments[i].y & ~1) == qy; ++i) {
+      const int dx = fragments[i].x - qx, dy = fragments[i].y - qy;
+      mask |= 1u << ((dx >> 1) * kQuadLanes + (dx & 1) + 2 * dy);
     }
     shade_line_quad(qx, qy, mask, line, draw, target, textures, varyings);
   }

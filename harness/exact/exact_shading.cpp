@@ -22,7 +22,12 @@ Varyings vertex_varyings(const cpu::DrawState& draw, const glm::dvec3& attribute
 // The quad's fragments 0, 1, 2 (and 0 again as 3) as lanes.
 cpu::QuadVaryings quad_varyings(const Varyings& centre, const Varyings& right, const Varyings& up) {
   cpu::QuadVaryings q;
-  for (std::size_t i = 0; i < q.size(); ++i) q[i] = cpu::Lanes{centre[i], right[i], up[i], centre[i]};
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    for (int h = 0; h < cpu::kQuads; ++h) {  // every quad of the lanes alike
+      q[i][h * cpu::kQuadLanes] = centre[i], q[i][h * cpu::kQuadLanes + 1] = right[i];
+      q[i][h * cpu::kQuadLanes + 2] = up[i], q[i][h * cpu::kQuadLanes + 3] = centre[i];
+    }
+  }
   return q;
 }
 

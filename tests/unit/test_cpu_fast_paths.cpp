@@ -126,6 +126,28 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::array<TextureModel, 4> kModels = {TextureModel::exact, TextureModel::filter_unorm8,
                                                  TextureModel::lod_lower_bound, TextureModel::lod_upper_bound};
 
+// With two quads per lane vector (lanes.h): quad 0's lanes copied into the
+// others, the lambdas and derivatives the same for every quad, and quad 0's
+// mask m given to it while the others get its complement, so that every mask
+// is tested in every quad. With one quad these change nothing.
+template <std::size_t N>
+void replicate_quad(std::array<Lanes, N>& c) {
+  for (Lanes& l : c) {
+    for (int k = kQuadLanes; k < kLanes; ++k) l[k] = l[k % kQuadLanes];
+  }
+}
+std::array<double, kQuads> each_quad(double lambda) {
+  std::array<double, kQuads> r;
+  r.fill(lambda);
+  return r;
+}
+QuadCoord3 each_lane(const glm::dvec3& d) { return {broadcast(d.x), broadcast(d.y), broadcast(d.z)}; }
+unsigned all_quads_mask(unsigned m) {
+  unsigned r = m;
+  for (int q = 1; q < kQuads; ++q) r |= (m ^ 0xFu) << (kQuadLanes * q);
+  return r;
+}
+
 // Channel c of lane k.
 glm::dvec4 lane_color(const QuadColor& color, int k) {
   return {color[0][k], color[1][k], color[2][k], color[3][k]};
@@ -248,6 +270,7 @@ TEST(CpuFastPaths, MipmappedQuadEqualsScalarSampleBitForBit) {
             st[0][k] = c.s;
             st[1][k] = c.t;
           }
+          replicate_quad(st);
           const std::vector<double> lambdas = {-2.5, -kInf, -0.0, 0.0, kNaN, 1e-300, 0.25, 1.5, 2.875,
                                                std::nextafter(q, 0.0), 1.0, 2.0, q, q + 0.25, 100.0, kInf,
                                                fraction(rng), fraction(rng)};
@@ -255,10 +278,11 @@ TEST(CpuFastPaths, MipmappedQuadEqualsScalarSampleBitForBit) {
             for (const TextureModel model : kModels) {
               std::array<glm::dvec4, 4> scalar;
               for (int k = 0; k < 4; ++k) scalar[k] = sample_mipmapped(mips, wrap, {st[0][k], st[1][k]}, lambda, model);
-              for (unsigned lanes = 0; lanes < 16; ++lanes) {
-                const QuadColor quad = sample_mipmapped_quad(mips, wrap, st, lambda, lanes, model);
+              for (unsigned quad0 = 0; quad0 < 16; ++quad0) {
+                const unsigned lanes = all_quads_mask(quad0);
+                const QuadColor quad = sample_mipmapped_quad(mips, wrap, st, each_quad(lambda), lanes, model);
                 ++quads_tested;
-                for (int k = 0; k < 4; ++k) {
+                for (int k = 0; k < kLanes; ++k) {
                   const glm::dvec4 got = lane_color(quad, k);
                   const auto where = [&] {  // streamed only when an assertion fails
                     return "channels " + std::to_string(channels) + " level0 " +
@@ -269,7 +293,8 @@ TEST(CpuFastPaths, MipmappedQuadEqualsScalarSampleBitForBit) {
                                             show(st[0][k]) + ", " + show(st[1][k]) + ") lambda " + show(lambda) +
                                             " got " + show(got);
                   };
-                  ASSERT_TRUE(lane_matches(got, scalar[k], (lanes & (1u << k)) != 0, where, compared, zeros));
+                  ASSERT_TRUE(lane_matches(got, scalar[k % kQuadLanes], (lanes & (1u << k)) != 0, where, compared,
+                                           zeros));
                 }
               }
             }
@@ -282,8 +307,8 @@ TEST(CpuFastPaths, MipmappedQuadEqualsScalarSampleBitForBit) {
   // each over the 16 masks: 32 lanes in them, 32 outside.
   constexpr long kCases = 4L * 2 * 2 * kQuads * 18 * 4;
   EXPECT_EQ(quads_tested, kCases * 16);
-  EXPECT_EQ(compared, kCases * 32);
-  EXPECT_EQ(zeros, kCases * 32);
+  EXPECT_EQ(compared, kCases * 32 * cpu::kQuads);  // 32 lanes in the 16 masks per quad of the vectors
+  EXPECT_EQ(zeros, kCases * 32 * cpu::kQuads);
 }
 
 CubeMips noise_cube_chain(int size, std::mt19937& rng) {
@@ -345,16 +370,19 @@ void expect_cube_quad(const CubeMips& cube, const QuadCoord3& dir, const glm::dv
     d[k] = {dir[0][k], dir[1][k], dir[2][k]};
     scalar[k] = sample_cube(cube, d[k], ddx, ddy, model);
   }
-  for (unsigned lanes = 0; lanes < 16; ++lanes) {
-    const QuadColor quad = sample_cube_quad(cube, dir, ddx, ddy, lanes, model);
-    for (int k = 0; k < 4; ++k) {
+  QuadCoord3 dirs = dir;
+  replicate_quad(dirs);
+  for (unsigned quad0 = 0; quad0 < 16; ++quad0) {
+    const unsigned lanes = all_quads_mask(quad0);
+    const QuadColor quad = sample_cube_quad(cube, dirs, each_lane(ddx), each_lane(ddy), lanes, model);
+    for (int k = 0; k < kLanes; ++k) {
       const glm::dvec4 got = lane_color(quad, k);
       const auto where = [&] {  // streamed only when an assertion fails
         return "model " + std::to_string(model_index(model)) + " lanes " + mask_name(lanes) + " lane " +
-               std::to_string(k) + " direction " + show(d[k]) + " ddx " + show(ddx) + " ddy " + show(ddy) +
-               " got " + show(got);
+               std::to_string(k) + " direction " + show(d[k % kQuadLanes]) + " ddx " + show(ddx) + " ddy " +
+               show(ddy) + " got " + show(got);
       };
-      ASSERT_TRUE(lane_matches(got, scalar[k], (lanes & (1u << k)) != 0, where, compared, zeros));
+      ASSERT_TRUE(lane_matches(got, scalar[k % kQuadLanes], (lanes & (1u << k)) != 0, where, compared, zeros));
     }
   }
 }
@@ -364,6 +392,7 @@ QuadCoord3 to_quad(const std::array<glm::dvec3, 4>& d) {
   for (int k = 0; k < 4; ++k) {
     for (int i = 0; i < 3; ++i) q[i][k] = d[k][i];
   }
+  replicate_quad(q);
   return q;
 }
 
@@ -420,8 +449,8 @@ TEST(CpuFastPaths, CubeQuadEqualsScalarSampleBitForBit) {
   // 120 quads x 25 derivative pairs x 4 models, over the 16 masks: 32 lanes
   // in them, 32 outside.
   constexpr long kCases = 1L * kQuads * kDerivativeKinds * kDerivativeKinds * 4;
-  EXPECT_EQ(compared, kCases * 32);
-  EXPECT_EQ(zeros, kCases * 32);
+  EXPECT_EQ(compared, kCases * 32 * cpu::kQuads);  // 32 lanes in the 16 masks per quad of the vectors
+  EXPECT_EQ(zeros, kCases * 32 * cpu::kQuads);
 }
 
 // Minification that varies with the direction: random directions with large
@@ -458,8 +487,8 @@ TEST(CpuFastPaths, CubeQuadWithPerLaneLevelsEqualsScalarSample) {
   EXPECT_GT(varied, kQuads * 4 / 2);  // most quads mix levels (1441 of 1600 with this seed)
   EXPECT_GT(past_end, 0);
   EXPECT_GT(blended, kQuads * 4);
-  EXPECT_EQ(compared, 1L * kQuads * 4 * 32);
-  EXPECT_EQ(zeros, 1L * kQuads * 4 * 32);
+  EXPECT_EQ(compared, 1L * kQuads * 4 * 32 * cpu::kQuads);
+  EXPECT_EQ(zeros, 1L * kQuads * 4 * 32 * cpu::kQuads);
 }
 
 // The sampler's magnification bound (cube_quad_magnified_by_bound) may only
@@ -540,10 +569,12 @@ TEST(CpuFastPaths, QuadLookupsAskedForThreeChannelsFilterTheSameRgb) {
     const double lambda = n % 3 == 0 ? -1.0 : 0.1 * (n % 50);
     for (TextureModel model : {TextureModel::exact, TextureModel::filter_unorm8, TextureModel::lod_lower_bound,
                                TextureModel::lod_upper_bound}) {
-      const QuadColor cube4 = sample_cube_quad(cube, dir, ddx, ddy, 0xF, model, 4);
-      const QuadColor cube3 = sample_cube_quad(cube, dir, ddx, ddy, 0xF, model, 3);
-      const QuadColor flat4 = sample_mipmapped_quad(chain, Wrap::repeat, {dir[0], dir[1]}, lambda, 0xF, model, 4);
-      const QuadColor flat3 = sample_mipmapped_quad(chain, Wrap::repeat, {dir[0], dir[1]}, lambda, 0xF, model, 3);
+      const QuadColor cube4 = sample_cube_quad(cube, dir, each_lane(ddx), each_lane(ddy), kAllLanes, model, 4);
+      const QuadColor cube3 = sample_cube_quad(cube, dir, each_lane(ddx), each_lane(ddy), kAllLanes, model, 3);
+      const QuadColor flat4 =
+          sample_mipmapped_quad(chain, Wrap::repeat, {dir[0], dir[1]}, each_quad(lambda), kAllLanes, model, 4);
+      const QuadColor flat3 =
+          sample_mipmapped_quad(chain, Wrap::repeat, {dir[0], dir[1]}, each_quad(lambda), kAllLanes, model, 3);
       for (int c = 0; c < 3; ++c) {
         for (int k = 0; k < 4; ++k) {
           ASSERT_EQ(std::bit_cast<std::uint64_t>(cube3[c][k]), std::bit_cast<std::uint64_t>(cube4[c][k])) << n;
@@ -561,7 +592,7 @@ TEST(CpuFastPaths, QuadLookupsAskedForThreeChannelsFilterTheSameRgb) {
 struct Visited {
   int x, y;
   unsigned mask;
-  std::array<std::array<std::int64_t, 3>, 4> edge;
+  std::array<std::array<std::int64_t, 3>, kLanes> edge;
   bool operator==(const Visited&) const = default;
 };
 
@@ -569,7 +600,7 @@ std::vector<Visited> walk(const RasterTriangle& t, const PixelRect& rect) {
   std::vector<Visited> out;
   for_each_quad(t, rect, [&](const Quad& q) {
     Visited v{q.x, q.y, q.mask, {}};
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kLanes; ++k) {
       for (int i = 0; i < 3; ++i) {
         v.edge[k][i] = static_cast<std::int64_t>(q.edge[i][k]);
         EXPECT_EQ(static_cast<double>(v.edge[k][i]), q.edge[i][k]);  // integral, no fraction dropped
@@ -580,14 +611,15 @@ std::vector<Visited> walk(const RasterTriangle& t, const PixelRect& rect) {
   return out;
 }
 
-// Every even-aligned quad of the rectangle, each centre's edges evaluated afresh.
+// Every block of the rectangle (kBlockPixels-aligned, lanes.h), each
+// centre's edges evaluated afresh.
 std::vector<Visited> every_quad(const RasterTriangle& t, const PixelRect& rect) {
   std::vector<Visited> out;
   for (int y = rect.y0 & ~1; y < rect.y1; y += 2) {
-    for (int x = rect.x0 & ~1; x < rect.x1; x += 2) {
+    for (int x = rect.x0 & ~(kBlockPixels - 1); x < rect.x1; x += kBlockPixels) {
       Visited v{x, y, 0, {}};
-      for (int k = 0; k < 4; ++k) {
-        const int px = x + (k & 1), py = y + (k >> 1);
+      for (int k = 0; k < kLanes; ++k) {
+        const int px = x + lane_dx(k), py = y + lane_dy(k);
         for (int i = 0; i < 3; ++i) v.edge[k][i] = edge_at(t, i, px, py);
         const bool inside = px >= rect.x0 && px < rect.x1 && py >= rect.y0 && py < rect.y1;
         if (inside && px >= t.bounds.x0 && px < t.bounds.x1 && py >= t.bounds.y0 && py < t.bounds.y1 &&

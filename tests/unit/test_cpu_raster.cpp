@@ -40,8 +40,8 @@ void count(const std::array<WindowVertex, 3>& v, std::vector<int>& hits) {
   const auto t = setup_triangle(v, {0, 1, 2}, kSize, kSize);
   if (!t) return;
   for_each_quad(*t, PixelRect{0, 0, kSize, kSize}, [&](const Quad& q) {
-    for (int k = 0; k < 4; ++k) {
-      if (q.mask & (1u << k)) ++hits[(q.y + (k >> 1)) * kSize + q.x + (k & 1)];
+    for (int k = 0; k < kLanes; ++k) {
+      if (q.mask & (1u << k)) ++hits[(q.y + lane_dy(k)) * kSize + q.x + lane_dx(k)];
     }
   });
 }
