@@ -125,6 +125,10 @@ inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, c
   std::array<detail::LaneFloats, 4> c;
   for (int i = 0; i < 4; ++i) c[i] = detail::stored_lanes(format_, rgba[i]);
   float* const quad = &color_[4 * q.offset];
+  // Lane k's RGBA (16 bytes at `pixel`) into its pixel, if it is written.
+  auto store = [&](int k, const void* pixel) {
+    if (fragments == kAllLanes || (fragments & (1u << k))) std::memcpy(quad + 4 * lane_offset(k), pixel, 16);
+  };
   if constexpr (kLanes == 4) {  // transposed by shuffles: one store per pixel
     const detail::LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
     const detail::LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
@@ -133,28 +137,18 @@ inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, c
     const std::array<detail::LaneFloats, kLanes> pixels = {
         __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
         __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
+    for (int k = 0; k < kLanes; ++k) store(k, &pixels[k]);
+  } else {
     for (int k = 0; k < kLanes; ++k) {
-      if (fragments == kAllLanes || (fragments & (1u << k))) {  // the whole quad (most): no tests
-        std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(pixels[k]));
-      }
+      const std::array<float, 4> pixel = {c[0][k], c[1][k], c[2][k], c[3][k]};
+      store(k, pixel.data());
     }
-    return;
-  }
-  std::array<std::array<float, 4>, kLanes> pixels;  // lane k's RGBA together
-  for (int k = 0; k < kLanes; ++k) pixels[k] = {c[0][k], c[1][k], c[2][k], c[3][k]};
-  if (fragments == kAllLanes) {  // the whole block (most): stores without tests
-    for (int k = 0; k < kLanes; ++k) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(pixels[k]));
-    return;
-  }
-  for (int k = 0; k < kLanes; ++k) {
-    if (fragments & (1u << k)) std::memcpy(quad + 4 * lane_offset(k), &pixels[k], sizeof(pixels[k]));
   }
 }
 
 inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
   const double* quad = &depth_[q.offset];
   if (q.x + kBlockPixels - 1 < x1_ && q.y + 1 < y1_) {
-    if constexpr (kLanes == 4) return Lanes{quad[0], quad[1], quad[stride_], quad[stride_ + 1]};
     Lanes d;
     for (int k = 0; k < kLanes; ++k) d[k] = quad[lane_offset(k)];
     return d;

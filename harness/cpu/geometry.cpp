@@ -151,16 +151,16 @@ void process_geometry(DrawState& draw, std::uint32_t draw_id, int width, int hei
   run_on_threads(
       parts,
       [&](int part) {
-    const auto [v0, v1] = part_range(count, part, parts);
-    try {
-      shade_vertices(draw, v0, v1, in);
-    } catch (...) {
-      shaded.arrive_and_drop();  // the others go on; run_on_threads rethrows
-      throw;
-    }
-    shaded.arrive_and_wait();
-    const auto [t0, t1] = part_range(draw.triangles.size(), part, parts);
-    set_up_triangles(in, t0, t1, runs[static_cast<std::size_t>(part)]);
+        const auto [v0, v1] = part_range(count, part, parts);
+        try {
+          shade_vertices(draw, v0, v1, in);
+        } catch (...) {
+          shaded.arrive_and_drop();  // the others go on; run_on_threads rethrows
+          throw;
+        }
+        shaded.arrive_and_wait();
+        const auto [t0, t1] = part_range(draw.triangles.size(), part, parts);
+        set_up_triangles(in, t0, t1, runs[static_cast<std::size_t>(part)]);
       },
       nullptr, pool);
   join_runs(runs, count, draw, out);

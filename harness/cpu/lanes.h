@@ -36,6 +36,8 @@ inline constexpr int kBlockPixels = 2 * kQuads;  // a block of kQuads quads: its
 // Lane k's pixel relative to the first quad's fragment 0.
 constexpr int lane_dx(int k) { return 2 * (k / kQuadLanes) + (k & 1); }
 constexpr int lane_dy(int k) { return (k >> 1) & 1; }
+// The lane of the pixel (dx, dy) from the first quad's fragment 0.
+constexpr int lane_of(int dx, int dy) { return (dx >> 1) * kQuadLanes + (dx & 1) + 2 * dy; }
 
 using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
 using LaneMask = std::int64_t __attribute__((vector_size(kLanes * sizeof(std::int64_t))));  // a < b: -1 or 0

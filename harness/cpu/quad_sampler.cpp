@@ -339,16 +339,6 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
                                                   const std::array<double, kQuads>& lambda, unsigned lanes,
                                                   TextureModel model, int channels) {
   LevelChoice c;
-  if constexpr (kQuads == 1) {  // one lambda: every lane alike
-    choose_level(mips, lambda[0], 0, model, c);
-    for (int k = 1; k < kLanes; ++k) {
-      c.fine[k] = c.fine[0];
-      c.coarse[k] = c.coarse[0];
-    }
-    c.frac = broadcast(c.frac[0]);
-    c.blended = c.blended[0] ? ~LaneMask{} : LaneMask{};
-    return filter_chosen(c, wrap, st, lanes, model, channels);
-  }
   for (int q = 0; q < kQuads; ++q) {  // one lambda per quad: its lanes alike
     const int first = q * kQuadLanes;
     choose_level(mips, lambda[static_cast<std::size_t>(q)], first, model, c);

@@ -47,8 +47,8 @@ class VaryingScratch {
 void shade_quad(const Quad& quad, const RasterTriangle& triangle, const DrawState& draw, TileTarget& target,
                 QuadTextures& textures, VaryingScratch& varyings);
 
-// A line's quad at even (x, y); mask bit k: fragment k (rasterizer.h's
-// order) is one of the line's. Varyings and depth per 14.5.1 from
+// A line's block of quads at (x, y) (rasterizer.h's Quad); mask bit k: lane
+// k's fragment is one of the line's. Varyings and depth per 14.5.1 from
 // line_parameter: perspective-correct, depth linear in t.
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
                      TileTarget& target, QuadTextures& textures, VaryingScratch& varyings);

@@ -132,7 +132,6 @@ inline unsigned quad_rows_inside(const PixelRect& rect, int y) {
   return bits;
 }
 
-
 // Calls visit(const Quad&) for each block of kQuads quads of `rect` (at x a
 // multiple of kBlockPixels) that has a covered fragment, bottom to top, left
 // to right.

@@ -8,8 +8,9 @@
 namespace sheen::cpu {
 namespace {
 
-// The line's fragments in rect, one quad at a time (line_fragments sorts
-// them by quad).
+// The line's fragments in rect, one block of quads at a time (line_fragments
+// sorts them by quad; a block's quads that come apart are shaded apart,
+// each fragment once).
 void render_line(const RasterLine& line, const PixelRect& rect, const DrawState& draw, TileTarget& target,
                  QuadTextures& textures, VaryingScratch& varyings, std::vector<glm::ivec2>& fragments) {
   line_fragments(line, rect, fragments);
@@ -17,8 +18,7 @@ void render_line(const RasterLine& line, const PixelRect& rect, const DrawState&
     const int qx = fragments[i].x & ~(kBlockPixels - 1), qy = fragments[i].y & ~1;
     unsigned mask = 0;
     for (; i < fragments.size() && (fragments[i].x & ~(kBlockPixels - 1)) == qx && (fragments[i].y & ~1) == qy; ++i) {
-      const int dx = fragments[i].x - qx, dy = fragments[i].y - qy;
-      mask |= 1u << ((dx >> 1) * kQuadLanes + (dx & 1) + 2 * dy);
+      mask |= 1u << lane_of(fragments[i].x - qx, fragments[i].y - qy);
     }
     shade_line_quad(qx, qy, mask, line, draw, target, textures, varyings);
   }

@@ -6,13 +6,12 @@
 namespace sheen {
 namespace {
 
-// Spins until done() or `limit` has passed; true if done() came first.
+// Yields until done() or until `limit` has passed.
 template <class Done>
-bool spin_until(Done&& done, std::chrono::microseconds limit) {
+void spin_until(Done&& done, std::chrono::microseconds limit) {
   const auto deadline = std::chrono::steady_clock::now() + limit;
-  for (int i = 0;; ++i) {
-    if (done()) return true;
-    if ((i & 63) == 63 && std::chrono::steady_clock::now() >= deadline) return false;
+  for (int i = 0; !done(); ++i) {
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() >= deadline) return;
     std::this_thread::yield();
   }
 }
