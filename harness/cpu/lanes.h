@@ -84,6 +84,15 @@ inline Lanes floor(const Lanes& x) { return _mm256_floor_pd(x); }
 inline Lanes sqrt(const Lanes& x) { return each_lane(x, [](double v) { return std::sqrt(v); }); }
 inline Lanes floor(const Lanes& x) { return each_lane(x, [](double v) { return std::floor(v); }); }
 #endif
+// Each int exactly as a double (GCC 12 converts 8 lanes in two halves;
+// AVX-512's one instruction is the same conversion).
+inline Lanes to_lanes(const LaneInts& i) {
+#if defined(__AVX512F__)
+  return _mm512_cvtepi32_pd((__m256i)i);
+#else
+  return __builtin_convertvector(i, Lanes);
+#endif
+}
 // The sign bit cleared, as std::abs.
 inline Lanes abs(const Lanes& x) { return (Lanes)((LaneMask)x & INT64_MAX); }
 // Bit k of `bits` as lane k's mask.

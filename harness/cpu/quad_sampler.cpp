@@ -13,12 +13,22 @@ namespace {
 // The level each lane reads (cube faces and mip levels may differ per lane).
 using LaneLevels = std::array<const Image8*, kLanes>;
 
-Lanes lane_widths(const LaneLevels& level) {
+// Every lane on one level: a 2D call at one level of detail, a cube quad
+// inside one face.
+bool one_level(const LaneLevels& level) {
+  bool one = true;
+  for (int k = 1; k < kLanes; ++k) one = one && level[k] == level[0];
+  return one;
+}
+
+Lanes lane_widths(const LaneLevels& level, bool one) {
+  if (one) return broadcast(level[0]->width);
   Lanes r;
   for (int k = 0; k < kLanes; ++k) r[k] = double(level[k]->width);
   return r;
 }
-Lanes lane_heights(const LaneLevels& level) {
+Lanes lane_heights(const LaneLevels& level, bool one) {
+  if (one) return broadcast(level[0]->height);
   Lanes r;
   for (int k = 0; k < kLanes; ++k) r[k] = double(level[k]->height);
   return r;
@@ -104,17 +114,17 @@ LaneInts texel_words(const LaneLevels& level, const Lanes& i, const Lanes& j, un
 // sampled or not (their indices are in range of their levels as well):
 // filter_chosen gives the lanes not sampled 0 in the end. False for a level
 // under 4 bytes or of 2^30 bytes or more: texel_words reads those.
-bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, std::array<LaneInts, 4>& words) {
+bool lane_words(const LaneLevels& level, bool one, const Footprint& f, std::array<LaneInts, 4>& words) {
   using LaneUInts = std::uint32_t __attribute__((vector_size(kLanes * sizeof(std::uint32_t))));
   const std::int32_t channels = level[0]->channels;  // the same in every lane (one texture)
   LaneInts row{}, last{};
-  for (int k = 0; k < (one_level ? 1 : kLanes); ++k) {
+  for (int k = 0; k < (one ? 1 : kLanes); ++k) {
     const std::size_t size = level[k]->pixels.size();
     if (size < 4 || size >= (std::size_t{1} << 30)) return false;
     row[k] = level[k]->width * channels;
     last[k] = static_cast<std::int32_t>(size) - 4;  // the last offset a 32-bit load can start at
   }
-  if (one_level) {
+  if (one) {
     row = LaneInts{} + row[0];
     last = LaneInts{} + last[0];
   }
@@ -123,12 +133,15 @@ bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, std
   const LaneInts col1 = __builtin_convertvector(f.i1, LaneInts) * channels;
   const std::array<LaneInts, 4> offset = {row0 + col0, row0 + col1, row1 + col0, row1 + col1};
   const LaneInts end = (offset[0] > last) | (offset[1] > last) | (offset[2] > last) | (offset[3] > last);
-  const bool at_end = (end[0] | end[1] | end[2] | end[3]) != 0;
+  bool at_end = false;  // in any lane
+  for (int k = 0; k < kLanes; ++k) at_end = at_end || end[k] != 0;
+  std::array<const std::uint8_t*, kLanes> base;
+  for (int k = 0; k < kLanes; ++k) base[k] = level[one ? 0 : k]->pixels.data();
   for (int n = 0; n < 4; ++n) {
     const LaneInts past = at_end ? (offset[n] > last ? offset[n] - last : LaneInts{}) : LaneInts{};  // bytes
     const LaneInts start = offset[n] - past;
     std::array<std::uint32_t, kLanes> w;
-    for (int k = 0; k < kLanes; ++k) std::memcpy(&w[k], level[k]->pixels.data() + start[k], 4);
+    for (int k = 0; k < kLanes; ++k) std::memcpy(&w[k], base[k] + start[k], 4);
     LaneUInts loaded;
     std::memcpy(&loaded, w.data(), sizeof(loaded));
     words[n] = (LaneInts)(at_end ? loaded >> (LaneUInts)(8 * past) : loaded);
@@ -137,14 +150,14 @@ bool lane_words(const LaneLevels& level, bool one_level, const Footprint& f, std
 }
 
 // Byte c of each lane's word, exactly converted (as k -> double).
-Lanes channel(const LaneInts& words, int c) { return __builtin_convertvector((words >> (8 * c)) & 0xFF, Lanes); }
+Lanes channel(const LaneInts& words, int c) { return to_lanes((words >> (8 * c)) & 0xFF); }
 
 // The lanes' weighted sums, channel by channel, as texture_sampler.cpp's
 // blend; table 15.1: missing G, B read 0, A reads 1; invalid lanes read 0.
 template <int Channels>
-QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, unsigned lanes) {
+QuadColor blend(const LaneLevels& level, bool one, const Footprint& f, unsigned lanes) {
   std::array<LaneInts, 4> words;
-  if (!lane_words(level, one_level, f, words)) {
+  if (!lane_words(level, one, f, words)) {
     words = {texel_words(level, f.i0, f.j0, lanes), texel_words(level, f.i1, f.j0, lanes),
              texel_words(level, f.i0, f.j1, lanes), texel_words(level, f.i1, f.j1, lanes)};
   }
@@ -161,20 +174,16 @@ QuadColor blend(const LaneLevels& level, bool one_level, const Footprint& f, uns
 
 template <Wrap W, bool Weights8>
 QuadColor bilinear(const LaneLevels& level, const QuadCoord2& st, unsigned lanes, int channels) {
-  // Every lane on one level: a 2D call at one level of detail, a cube quad inside one face.
-  bool one_level = true;
-  for (int k = 1; k < kLanes; ++k) one_level = one_level && level[k] == level[0];
-  const Lanes width = one_level ? broadcast(level[0]->width) : lane_widths(level);
-  const Lanes height = one_level ? broadcast(level[0]->height) : lane_heights(level);
-  const Footprint f = footprint<W, Weights8>(width, height, st[0], st[1]);
+  const bool one = one_level(level);
+  const Footprint f = footprint<W, Weights8>(lane_widths(level, one), lane_heights(level, one), st[0], st[1]);
   // The level's channel count is the same in every lane (one texture's
   // levels or faces); channels the caller does not read are not filtered.
   switch (std::min(level[0]->channels, channels)) {
     case 0: return {broadcast(0.0), broadcast(0.0), broadcast(0.0), broadcast(1.0)};
-    case 1: return blend<1>(level, one_level, f, lanes);
-    case 2: return blend<2>(level, one_level, f, lanes);
-    case 3: return blend<3>(level, one_level, f, lanes);
-    default: return blend<4>(level, one_level, f, lanes);
+    case 1: return blend<1>(level, one, f, lanes);
+    case 2: return blend<2>(level, one, f, lanes);
+    case 3: return blend<3>(level, one, f, lanes);
+    default: return blend<4>(level, one, f, lanes);
   }
 }
 
@@ -310,9 +319,10 @@ bool magnified_by_bound(const LaneFaceAxes& a, const LaneFaceAxes& dx, const Lan
 }
 
 // texture_sampler.cpp's filter_lambda per lane (lod_argument, then the
-// logarithm only where the argument exceeds 1).
+// logarithm only where the argument exceeds 1), in the lanes sampled (the
+// others read 0).
 Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& dst_dx, const QuadCoord2& dst_dy,
-                    TextureModel model) {
+                    unsigned lanes, TextureModel model) {
   const Lanes dxx = dst_dx[0] * width, dxy = dst_dx[1] * height;
   const Lanes dyx = dst_dy[0] * width, dyy = dst_dy[1] * height;
   auto max = [](const Lanes& a, const Lanes& b) { return select(a < b, b, a); };  // std::max
@@ -326,7 +336,7 @@ Lanes filter_lambda(const Lanes& width, const Lanes& height, const QuadCoord2& d
     scale = broadcast(0.5);
   }
   Lanes lambda = broadcast(0.0);
-  const unsigned minified = lane_bits(value > 1.0);  // none, mostly: the backdrop is magnified
+  const unsigned minified = lane_bits(value > 1.0) & lanes;  // none, mostly: the backdrop is magnified
   for (int k = 0; k < kLanes; ++k) {
     if (minified & (1u << k)) lambda[k] = scale[k] * std::log2(value[k]);
   }
@@ -356,8 +366,9 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
                                   const glm::dvec3& ddy, TextureModel model) {
   const LaneFaces faces = select_faces(r);
   const LaneLevels level0 = face_levels0(mips, faces);
+  const bool one = one_level(level0);
   return magnified_by_bound(face_axes(faces, r[0], r[1], r[2]), face_axes(faces, ddx), face_axes(faces, ddy),
-                            lane_widths(level0), lane_heights(level0), model);
+                            lane_widths(level0, one), lane_heights(level0, one), model);
 }
 
 [[gnu::flatten]] QuadColor sample_cube_quad(const CubeMips& mips, const QuadCoord3& r, const QuadCoord3& ddx,
@@ -369,12 +380,14 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
                          select(on_axis, broadcast(0.5), 0.5 * (a.tc / a.ma + 1.0))};
   const LaneFaceAxes ax = face_axes(faces, ddx[0], ddx[1], ddx[2]), ay = face_axes(faces, ddy[0], ddy[1], ddy[2]);
   const LaneLevels level0 = face_levels0(mips, faces);
-  const Lanes width = lane_widths(level0), height = lane_heights(level0);
+  const bool one = one_level(level0);
+  const Lanes width = lane_widths(level0, one), height = lane_heights(level0, one);
   LevelChoice c;
   c.fine = c.coarse = level0;  // magnified everywhere (the backdrop, mostly): level 0 of each face
   // The bound spares the derivatives' eight divisions where it shows that.
   if (!magnified_by_bound(a, ax, ay, width, height, model)) {
-    const Lanes lambda = filter_lambda(width, height, face_coord_derivative(a, ax), face_coord_derivative(a, ay), model);
+    const Lanes lambda =
+        filter_lambda(width, height, face_coord_derivative(a, ax), face_coord_derivative(a, ay), lanes, model);
     if (any(lambda > 0.0)) {
       for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
     }

@@ -50,7 +50,7 @@ void QuadTextures::end_quad() const {
 unsigned QuadTextures::next_call_fragments() {
   const int k = made_++;
   if (k >= calls_) fail("a twin makes more texture calls than its FragmentTwin declares");
-  return k + 1 < calls_ ? (kDerivativeFragments | shaded_) : shaded_;
+  return k + 1 < calls_ ? (derivative_fragments(shaded_) | shaded_) : shaded_;
 }
 
 QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) {
@@ -61,9 +61,11 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) 
   // One level of detail serves the four fragments.
   const Image8& level0 = mips->levels[0];
   std::array<double, kQuads> lambda;
-  for (int q = 0; q < kQuads; ++q) {
-    lambda[q] = filter_lambda({level0.width, level0.height}, ddx(st, q, derivative_scale_),
-                              ddy(st, q, derivative_scale_), model_);
+  for (int q = 0; q < kQuads; ++q) {  // (a quad not sampled needs none)
+    const bool sampled = (fragments >> (q * kQuadLanes)) & 0xFu;
+    lambda[q] = sampled ? filter_lambda({level0.width, level0.height}, ddx(st, q, derivative_scale_),
+                                        ddy(st, q, derivative_scale_), model_)
+                        : 0.0;
   }
   return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_, channels);
 }

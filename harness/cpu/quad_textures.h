@@ -8,9 +8,9 @@
 // normal map) see their fragments' own earlier results, helpers included.
 //
 // Which fragments are sampled: every call before the twin's last samples
-// the derivative fragments 0, 1, 2 and the shaded ones (a later call's
-// derivatives may depend on its result); the last call samples only the
-// shaded ones. Lanes not sampled read zero; nothing reaches a pixel from
+// the derivative fragments 0, 1, 2 (of a quad with a shaded fragment) and
+// the shaded ones (a later call's derivatives may depend on its result);
+// the last call samples only the shaded ones. Lanes not sampled read zero; nothing reaches a pixel from
 // them. The twin declares its number of calls (FragmentTwin::texture_calls)
 // and end_quad checks it.
 #include <array>
@@ -34,8 +34,16 @@ using QuadColor = std::array<Lanes, 4>;
 using QuadCoord2 = std::array<Lanes, 2>;
 using QuadCoord3 = std::array<Lanes, 3>;
 
-// Fragments 0, 1, 2 give every texture call's derivatives.
-inline constexpr unsigned kDerivativeFragments = kQuads == 2 ? 0x77u : 0x7u;  // of each quad (lanes.h)
+// Fragments 0, 1, 2 give every texture call's derivatives: those of each
+// quad with a shaded fragment (of the lanes' quads, lanes.h). A quad with
+// none reaches no pixel, so nothing in it is sampled.
+inline unsigned derivative_fragments(unsigned shaded) {
+  unsigned fragments = 0;
+  for (int q = 0; q < kQuads; ++q) {
+    if ((shaded >> (q * kQuadLanes)) & 0xFu) fragments |= 0x7u << (q * kQuadLanes);
+  }
+  return fragments;
+}
 
 class QuadTextures {
  public:
@@ -56,6 +64,8 @@ class QuadTextures {
   }
   // After it: std::logic_error unless the twin made `calls` calls.
   void end_quad() const;
+  // The fragments of this run that reach the framebuffer.
+  unsigned shaded() const { return shaded_; }
 
   // The first `channels` of RGBA filtered (quad_sampler.h); the caller
   // reads no others.

@@ -77,10 +77,10 @@ TEST(CpuTwinVaryings, TwinsReadOnlyTheVaryingsTheyDeclare) {
         }
         QuadTextures t;
         t.bind(&textures);
-        t.begin_quad(0xF, twin->texture_calls);
+        t.begin_quad(kAllLanes, twin->texture_calls);
         const glsl_quad::vec4 a = twin->run(read, uniforms, variant, t);
         t.end_quad();
-        t.begin_quad(0xF, twin->texture_calls);
+        t.begin_quad(kAllLanes, twin->texture_calls);
         const glsl_quad::vec4 b = twin->run(changed, uniforms, variant, t);
         t.end_quad();
         ASSERT_TRUE(same_bits(a, b)) << files[task] << " variant " << variant_name(variant, task);

@@ -21,7 +21,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
   vec3 D = vec3(texture2D(decal, normalMapTexCoord));
   real NdotL = dot(N, L);
   real diffuse = max(NdotL, 0.0);
-  real specular = blinn(NdotL, dot(N, H), shininess);
+  real specular = blinn(NdotL, dot(N, H), shininess, t.shaded());
   // The decal multiplies diffuse always, ambient and specular per variant;
   // the reference's grouping is kept so that its bits do not change.
   vec3 lit = variant.decal_modulates_ambient ? (vec3(LMa) + vec3(LMd) * diffuse) * D

@@ -21,7 +21,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   real NdotL = dot(N, L);
   real diffuse = max(NdotL, 0.0);
-  real specular = blinn(NdotL, dot(N, H), shininess);
+  real specular = blinn(NdotL, dot(N, H), shininess, t.shaded());
   vec3 R = reflect(-eyeDirection, N);
   vec3 world = objectToWorld * (mat3(c0, c1, c2) * R);
   vec3 reflection = vec3(textureCube(envmap, world));

@@ -24,12 +24,15 @@ inline vec3 safeNormalize(vec3 v) {
 }
 
 // pow(NdotH, shininess) where the light reaches the surface, else 0; never
-// pow(0, 0). `shininess` is the uniform the GLSL reads.
-inline real blinn(real NdotL, real NdotH, double shininess) {
-  const LaneMask lit = (NdotL > 0.0) & (NdotH > 0.0);
+// pow(0, 0). `shininess` is the uniform the GLSL reads. pow, the costliest
+// call, runs only in the `shaded` fragments (QuadTextures::shaded): no
+// texture coordinate depends on the specular term, so the others' value
+// reaches nothing (they read 0).
+inline real blinn(real NdotL, real NdotH, double shininess, unsigned shaded) {
+  const unsigned lit = lane_bits((NdotL > 0.0) & (NdotH > 0.0)) & shaded;
   real specular = broadcast(0.0);
-  for (int k = 0; k < kLanes; ++k) {  // pow only where it is used: the costliest call
-    if (lit[k]) specular[k] = std::pow(NdotH[k], shininess);
+  for (int k = 0; k < kLanes; ++k) {
+    if (lit & (1u << k)) specular[k] = std::pow(NdotH[k], shininess);
   }
   return specular;
 }
