@@ -32,11 +32,16 @@ glm::vec4 stored_color(OutputFormat format, const glm::dvec4& color);
 
 class TileTarget {
  public:
-  // A quad at even window (x, y) and its place in the tile, found once for
-  // the quad's depth test and writes.
-  struct QuadPos {
+  // A 2x2 quad at even window (x, y) and its fragment 0's place in the
+  // tile, found once for the quad's depth test and writes.
+  struct QuadSpot {
     int x = 0, y = 0;
     std::size_t offset = 0;
+  };
+  // The quads whose fragments the lanes hold (lanes.h): a block's side by
+  // side, or two quads of anywhere in the tile (quad_shading.cpp pairs them).
+  struct QuadPos {
+    std::array<QuadSpot, kQuads> quad;
   };
 
   // Clears the window rectangle [x0, x1) x [y0, y1) (at most kTileSize
@@ -46,15 +51,23 @@ class TileTarget {
   // Window coordinates (x, y) inside the rectangle, y = 0 at the bottom.
   double& depth(int x, int y) { return depth_[offset(x, y)]; }
   double depth(int x, int y) const { return depth_[offset(x, y)]; }
-  // Fragment k of the 2x2 quad at even (x, y), relative to fragment 0.
-  std::size_t lane_offset(int k) const { return static_cast<std::size_t>(lane_dx(k)) + lane_dy(k) * static_cast<std::size_t>(stride_); }
-  QuadPos quad_pos(int x, int y) const { return {x, y, offset(x, y)}; }
-  // The depths of the quad's fragments, lane k = fragment k (lanes outside
-  // the rectangle read 1); and the `fragments` (bit k) of them set to `depth`.
+  // Lane k's pixel: its quad's fragment k % 4.
+  std::size_t lane_offset(const QuadPos& q, int k) const {
+    return q.quad[static_cast<std::size_t>(k / kQuadLanes)].offset + static_cast<std::size_t>(k & 1) +
+           static_cast<std::size_t>((k >> 1) & 1) * static_cast<std::size_t>(stride_);
+  }
+  QuadSpot quad_spot(int x, int y) const { return {x, y, offset(x, y)}; }
+  // The block at (x, y): its quads side by side.
+  QuadPos quad_pos(int x, int y) const {
+    QuadPos q;
+    for (int i = 0; i < kQuads; ++i) q.quad[static_cast<std::size_t>(i)] = quad_spot(x + 2 * i, y);
+    return q;
+  }
+  // The depths of the lanes' fragments (lanes outside the rectangle read 1);
+  // and the `fragments` (bit k: lane k) of them set to `depth`.
   Lanes quad_depth(const QuadPos& q) const;
   void set_quad_depth(const QuadPos& q, unsigned fragments, const Lanes& depth);
-  // The fragments (bit k) of the 2x2 quad: fragment k's RGBA is lane k of
-  // rgba (lanes.h).
+  // The fragments (bit k) of the lanes: lane k's RGBA is lane k of rgba.
   void write_quad_color(const QuadPos& q, unsigned fragments, const std::array<Lanes, 4>& rgba);
 
   int x0() const { return x0_; }
@@ -124,10 +137,9 @@ inline LaneFloats stored_lanes(OutputFormat format, const Lanes& v) {
 inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, const std::array<Lanes, 4>& rgba) {
   std::array<detail::LaneFloats, 4> c;
   for (int i = 0; i < 4; ++i) c[i] = detail::stored_lanes(format_, rgba[i]);
-  float* const quad = &color_[4 * q.offset];
   // Lane k's RGBA (16 bytes at `pixel`) into its pixel, if it is written.
   auto store = [&](int k, const void* pixel) {
-    if (fragments == kAllLanes || (fragments & (1u << k))) std::memcpy(quad + 4 * lane_offset(k), pixel, 16);
+    if (fragments == kAllLanes || (fragments & (1u << k))) std::memcpy(&color_[4 * lane_offset(q, k)], pixel, 16);
   };
   if constexpr (kLanes == 4) {  // transposed by shuffles: one store per pixel
     const detail::LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
@@ -147,27 +159,28 @@ inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, c
 }
 
 inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
-  const double* quad = &depth_[q.offset];
-  if (q.x + kBlockPixels - 1 < x1_ && q.y + 1 < y1_) {
-    Lanes d;
-    for (int k = 0; k < kLanes; ++k) d[k] = quad[lane_offset(k)];
+  bool inside = true;  // every quad inside the rectangle
+  for (const QuadSpot& s : q.quad) inside = inside && s.x + 1 < x1_ && s.y + 1 < y1_;
+  Lanes d;
+  if (inside) {
+    for (int k = 0; k < kLanes; ++k) d[k] = depth_[lane_offset(q, k)];
     return d;
   }
-  Lanes d = broadcast(1.0);  // lanes outside the rectangle (its right or top edge)
+  d = broadcast(1.0);  // lanes outside the rectangle (its right or top edge)
   for (int k = 0; k < kLanes; ++k) {
-    if (q.x + lane_dx(k) < x1_ && q.y + lane_dy(k) < y1_) d[k] = quad[lane_offset(k)];
+    const QuadSpot& s = q.quad[static_cast<std::size_t>(k / kQuadLanes)];
+    if (s.x + (k & 1) < x1_ && s.y + ((k >> 1) & 1) < y1_) d[k] = depth_[lane_offset(q, k)];
   }
   return d;
 }
 
 inline void TileTarget::set_quad_depth(const QuadPos& q, unsigned fragments, const Lanes& depth) {
-  double* quad = &depth_[q.offset];
   if (fragments == kAllLanes) {
-    for (int k = 0; k < kLanes; ++k) quad[lane_offset(k)] = depth[k];
+    for (int k = 0; k < kLanes; ++k) depth_[lane_offset(q, k)] = depth[k];
     return;
   }
   for (int k = 0; k < kLanes; ++k) {
-    if (fragments & (1u << k)) quad[lane_offset(k)] = depth[k];
+    if (fragments & (1u << k)) depth_[lane_offset(q, k)] = depth[k];
   }
 }
 

@@ -5,13 +5,14 @@
 namespace sheen::cpu {
 namespace {
 
-// A quad as the primitive hands it over: which fragments are covered, their
-// depths, and the (up to three) vertices whose varyings are interpolated.
+// Quads as the primitive hands them over: which fragments are covered,
+// their depths, and per quad the three vertices whose varyings are
+// interpolated (a line repeats one).
 struct QuadInput {
   TileTarget::QuadPos at;
   unsigned mask = 0;
   Lanes depth{};
-  std::array<std::uint32_t, 3> id{};
+  std::array<std::array<std::uint32_t, 3>, kQuads> id{};
 };
 
 // 17.3.4: the covered fragments whose depth is less than the stored one.
@@ -19,17 +20,62 @@ unsigned depth_test(const QuadInput& q, const TileTarget& target) {
   return q.mask & lane_bits(q.depth < target.quad_depth(q.at));
 }
 
-// The twin on the quad's four fragments with vertex weights `weights`;
-// colour and depth of the `passed` ones written.
+// The lanes of quad q (-1) and the others (0).
+LaneMask quad_lanes(int q) {
+  LaneMask m;
+  for (int k = 0; k < kLanes; ++k) m[k] = k / kQuadLanes == q ? -1 : 0;
+  return m;
+}
+
+// Lane k: vertex value v[k / 4][i] (each quad's own vertex).
+Lanes per_quad(const std::array<const double*, kQuads>& v, int i) {
+  Lanes r = broadcast(v[0][i]);
+  for (int q = 1; q < kQuads; ++q) r = select(quad_lanes(q), broadcast(v[static_cast<std::size_t>(q)][i]), r);
+  return r;
+}
+
+// The twin on the lanes' fragments with vertex weights `weights`; colour and
+// depth of the `passed` ones written.
 void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const QuadWeights& weights, TileTarget& target,
            QuadTextures& textures, VaryingScratch& scratch) {
   QuadVaryings& varyings = scratch.for_draw(draw);  // the ones the twin does not read stay 0
-  interpolate(weights, draw.vertices[q.id[0]].varyings.data(), draw.vertices[q.id[1]].varyings.data(),
-              draw.vertices[q.id[2]].varyings.data(), draw.vertex->varying_count, draw.fragment->varyings,
-              varyings.data());
+  const auto vertex = [&](int quad, int j) {
+    return draw.vertices[q.id[static_cast<std::size_t>(quad)][static_cast<std::size_t>(j)]].varyings.data();
+  };
+  bool one_triangle = true;
+  for (int quad = 1; quad < kQuads; ++quad) one_triangle = one_triangle && q.id[static_cast<std::size_t>(quad)] == q.id[0];
+  if (one_triangle) {
+    interpolate(weights, vertex(0, 0), vertex(0, 1), vertex(0, 2), draw.vertex->varying_count,
+                draw.fragment->varyings, varyings.data());
+  } else {  // each quad its own triangle's vertices, the same operations lane by lane
+    std::array<std::array<const double*, kQuads>, 3> v;
+    for (int j = 0; j < 3; ++j) {
+      for (int quad = 0; quad < kQuads; ++quad) v[static_cast<std::size_t>(j)][static_cast<std::size_t>(quad)] = vertex(quad, j);
+    }
+    const unsigned read = draw.fragment->varyings & ((1u << draw.vertex->varying_count) - 1);
+    for (unsigned m = read; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
+      varyings[static_cast<std::size_t>(i)] =
+          weights[0] * per_quad(v[0], i) + weights[1] * per_quad(v[1], i) + weights[2] * per_quad(v[2], i);
+    }
+  }
   const glsl_quad::vec4 color = run_fragment_twin(draw, varyings, passed, textures);
   target.write_quad_color(q.at, passed, {color.x, color.y, color.z, color.w});
   target.set_quad_depth(q.at, passed, q.depth);
+}
+
+// Every quad's lanes: quad `from`'s.
+template <std::size_t... K>
+Lanes repeat_quad(const Lanes& v, int from, std::index_sequence<K...>) {
+  if (from == 0) return __builtin_shufflevector(v, v, static_cast<int>(K % kQuadLanes)...);
+  return __builtin_shufflevector(v, v, static_cast<int>(kLanes - kQuadLanes + K % kQuadLanes)...);
+}
+Lanes repeat_quad(const Lanes& v, int from) { return repeat_quad(v, from, std::make_index_sequence<kLanes>{}); }
+
+// The first quad's lanes of `first`, the last quad's of quad `from` of `v`
+// (two quads per lane vector).
+Lanes join_quads(const Lanes& first, const Lanes& v, int from) {
+  return select(quad_lanes(0), first, repeat_quad(v, from));
 }
 
 }  // namespace
@@ -43,21 +89,68 @@ glsl_quad::vec4 run_fragment_twin(const DrawState& draw, const QuadVaryings& var
   return color;
 }
 
-void shade_quad(const Quad& quad, const RasterTriangle& t, const DrawState& draw, TileTarget& target,
-                QuadTextures& textures, VaryingScratch& varyings) {
+void QuadPairs::shade(const Quad& quad, const RasterTriangle& t, const DrawState& draw, TileTarget& target,
+                      QuadTextures& textures, VaryingScratch& varyings) {
   const QuadWeights abc = barycentric(t, quad);
-  const QuadInput q{target.quad_pos(quad.x, quad.y), quad.mask, window_depth(t, abc), t.id};
+  QuadInput q{target.quad_pos(quad.x, quad.y), quad.mask, window_depth(t, abc), {}};
+  q.id.fill(t.id);
+  if (holding_ && (held_.draw != &draw || overlaps(q.at))) flush(target, textures, varyings);
   const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
-  shade(q, passed, draw, perspective_weights(t, abc), target, textures, varyings);
+  const QuadWeights weights = perspective_weights(t, abc);
+  int quads = 0, last = 0;  // quads with a passed fragment
+  for (int i = 0; i < kQuads; ++i) {
+    if ((passed >> (i * kQuadLanes)) & 0xFu) ++quads, last = i;
+  }
+  if (kQuads == 1 || quads == kQuads) {
+    cpu::shade(q, passed, draw, weights, target, textures, varyings);
+    return;
+  }
+  const unsigned bits = (passed >> (last * kQuadLanes)) & 0xFu;
+  if (!holding_) {  // the quad waits in the first quad's lanes
+    holding_ = true;
+    held_.draw = &draw;
+    held_.at = q.at.quad[static_cast<std::size_t>(last)];
+    held_.passed = bits;
+    held_.id = t.id;
+    held_.depth = repeat_quad(q.depth, last);
+    for (int j = 0; j < 3; ++j) held_.weights[j] = repeat_quad(weights[j], last);
+    return;
+  }
+  holding_ = false;  // the held quad first, this one second
+  ++paired_;
+  QuadInput pair;
+  pair.at.quad.front() = held_.at, pair.at.quad.back() = q.at.quad[static_cast<std::size_t>(last)];
+  pair.id.front() = held_.id, pair.id.back() = t.id;
+  pair.depth = join_quads(held_.depth, q.depth, last);
+  QuadWeights w;
+  for (int j = 0; j < 3; ++j) w[j] = join_quads(held_.weights[j], weights[j], last);
+  cpu::shade(pair, held_.passed | (bits << kQuadLanes), draw, w, target, textures, varyings);
+}
+
+bool QuadPairs::overlaps(const TileTarget::QuadPos& at) const {
+  for (const TileTarget::QuadSpot& s : at.quad) {
+    if (s.x == held_.at.x && s.y == held_.at.y) return true;
+  }
+  return false;
+}
+
+void QuadPairs::flush(TileTarget& target, QuadTextures& textures, VaryingScratch& varyings) {
+  if (!holding_) return;
+  holding_ = false;
+  // Alone: the other quad's lanes repeat it and shade nothing.
+  QuadInput q{{}, 0, held_.depth, {}};
+  q.at.quad.fill(held_.at);
+  q.id.fill(held_.id);
+  cpu::shade(q, held_.passed, *held_.draw, held_.weights, target, textures, varyings);
 }
 
 void shade_line_quad(int x, int y, unsigned mask, const RasterLine& line, const DrawState& draw,
                      TileTarget& target, QuadTextures& textures, VaryingScratch& varyings) {
   Lanes t{};
   for (int k = 0; k < kLanes; ++k) t[k] = line_parameter(line, x + lane_dx(k), y + lane_dy(k));
-  const QuadInput q{target.quad_pos(x, y), mask, (1.0 - t) * line.a.z + t * line.b.z,
-                    {line.id[0], line.id[1], line.id[0]}};
+  QuadInput q{target.quad_pos(x, y), mask, (1.0 - t) * line.a.z + t * line.b.z, {}};
+  q.id.fill({line.id[0], line.id[1], line.id[0]});
   const unsigned passed = depth_test(q, target);
   if (passed == 0) return;
   // 14.5.1: ((1 - t) f_a / w_a + t f_b / w_b) / ((1 - t) / w_a + t / w_b).

@@ -43,9 +43,38 @@ class VaryingScratch {
   const DrawState* draw_ = nullptr;
 };
 
-// A triangle's quad (rasterizer.h).
-void shade_quad(const Quad& quad, const RasterTriangle& triangle, const DrawState& draw, TileTarget& target,
-                QuadTextures& textures, VaryingScratch& varyings);
+// Shades triangles' blocks of quads (rasterizer.h). With two quads per lane
+// vector (lanes.h), small triangles leave many blocks with one quad to
+// shade, which would waste half the lanes: such a quad (its depth tested)
+// is held until the next such quad of the same draw joins it, each quad with
+// its own triangle's vertices and derivatives, so every lane computes what
+// it computes in its own block. The held quad is shaded first (alone) when
+// a block at its place arrives, the draw changes, or flush is called;
+// nothing else can read or write its pixels in between.
+class QuadPairs {
+ public:
+  void shade(const Quad& quad, const RasterTriangle& triangle, const DrawState& draw, TileTarget& target,
+             QuadTextures& textures, VaryingScratch& varyings);
+  // Before anything else writes the target (a line, the tile's end).
+  void flush(TileTarget& target, QuadTextures& textures, VaryingScratch& varyings);
+  // How many times two held-back quads were shaded together (tests read it).
+  std::size_t paired() const { return paired_; }
+
+ private:
+  struct Held {
+    const DrawState* draw = nullptr;
+    TileTarget::QuadSpot at;
+    unsigned passed = 0;  // its four fragments' bits
+    std::array<std::uint32_t, 3> id{};
+    Lanes depth{};  // the quad's values in every quad's lanes
+    std::array<Lanes, 3> weights{};
+  };
+  bool overlaps(const TileTarget::QuadPos& at) const;
+
+  Held held_;
+  bool holding_ = false;
+  std::size_t paired_ = 0;
+};
 
 // A line's block of quads at (x, y) (rasterizer.h's Quad); mask bit k: lane
 // k's fragment is one of the line's. Varyings and depth per 14.5.1 from

@@ -26,19 +26,21 @@ void render_line(const RasterLine& line, const PixelRect& rect, const DrawState&
 
 void render_tile(int tile, const TileBins& bins, const PrimitiveList& primitives,
                  const std::vector<DrawState>& draws, Framebuffer& frame, TileTarget& target, QuadTextures& textures,
-                 VaryingScratch& varyings, std::vector<glm::ivec2>& fragments) {
+                 VaryingScratch& varyings, QuadPairs& pairs, std::vector<glm::ivec2>& fragments) {
   const PixelRect rect = bins.rect(tile);
   target.begin(frame.format(), rect.x0, rect.y0, rect.x1, rect.y1, frame.clear_pixel());  // glClear of the tile
   for (std::uint32_t index : bins.primitives[tile]) {
     const PrimitiveList::Ref& ref = primitives.order[index];
     const DrawState& draw = draws[primitives.draw(ref)];
     if (ref.line) {
+      pairs.flush(target, textures, varyings);
       render_line(primitives.lines[ref.index], rect, draw, target, textures, varyings, fragments);
       continue;
     }
     const RasterTriangle& t = primitives.triangles[ref.index];
-    for_each_quad(t, rect, [&](const Quad& q) { shade_quad(q, t, draw, target, textures, varyings); });
+    for_each_quad(t, rect, [&](const Quad& q) { pairs.shade(q, t, draw, target, textures, varyings); });
   }
+  pairs.flush(target, textures, varyings);
   frame.store(target);  // tiles own their pixels: no two threads store the same
 }
 
@@ -54,9 +56,10 @@ void render_tiles(const TileBins& bins, const PrimitiveList& primitives, const s
         QuadTextures textures(model);
         TileTarget target;
         VaryingScratch varyings;
+        QuadPairs pairs;
         std::vector<glm::ivec2> fragments;  // reused: no allocation per line
         for (int tile = next++; tile < bins.count() && !stop; tile = next++) {
-          render_tile(tile, bins, primitives, draws, frame, target, textures, varyings, fragments);
+          render_tile(tile, bins, primitives, draws, frame, target, textures, varyings, pairs, fragments);
         }
       },
       &stop, pool);

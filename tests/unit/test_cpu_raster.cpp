@@ -17,6 +17,7 @@
 #include "cpu/framebuffer.h"
 #include "cpu/geometry.h"
 #include "cpu/line_rasterizer.h"
+#include "cpu/quad_shading.h"
 #include "cpu/rasterizer.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/tiles.h"
@@ -404,6 +405,96 @@ TEST(CpuInterpolate, TiltedQuadIsPerspectiveCorrect) {
   }
   EXPECT_GT(checked, 200);
   EXPECT_GT(worst_affine, 0.1);  // the test would see an affine interpolation
+}
+
+// Three layers of tiny triangles (cells of 2.7 pixels, each triangle with
+// vertices of its own, so its varyings differ from its neighbours'), the
+// second layer behind the first and the third in front, over one tile.
+// Small triangles leave many blocks with one quad to shade: QuadPairs holds
+// those and shades them two by two, and a later layer's block at a held
+// quad's place must see that quad's depth first.
+void colour_vert(const glm::dvec3& a, const DrawUniforms&, const TwinVariant&, ShadedVertex& out) {
+  out.clip = {a.x, a.y, a.z, 1.0};
+  out.varyings[0] = std::sin(97.0 * a.x + 13.0 * a.y);
+  out.varyings[1] = std::cos(31.0 * a.y - 7.0 * a.x);
+  out.varyings[2] = a.z;
+}
+glsl_quad::vec4 colour_frag(const QuadVaryings& v, const DrawUniforms&, const TwinVariant&, QuadTextures&) {
+  return {v[0], v[1], v[2], broadcast(1.0)};
+}
+const VertexTwin kColourVert = {"colour.vert", colour_vert, 3};
+const FragmentTwin kColourFrag = {"colour.frag", colour_frag, 0, 0, 0x7u};
+
+DrawState layered_small_triangles() {
+  DrawState draw;
+  draw.vertex = &kColourVert;
+  draw.fragment = &kColourFrag;
+  std::uint32_t seed = 12345;
+  auto jitter = [&] {  // in [-0.01, 0.01)
+    seed = seed * 1664525u + 1013904223u;
+    return (static_cast<double>(seed >> 8) / (1 << 24) - 0.5) * 0.02;
+  };
+  const int cells = 24;
+  for (double z : {0.0, 0.4, -0.4}) {
+    for (int j = 0; j < cells; ++j) {
+      for (int i = 0; i < cells; ++i) {
+        const double x0 = -1.0 + 2.0 * i / cells, x1 = -1.0 + 2.0 * (i + 1) / cells;
+        const double y0 = -1.0 + 2.0 * j / cells, y1 = -1.0 + 2.0 * (j + 1) / cells;
+        for (const auto& corners : {std::array<glm::dvec2, 3>{{{x0, y0}, {x1, y0}, {x1, y1}}},
+                                    std::array<glm::dvec2, 3>{{{x0, y0}, {x1, y1}, {x0, y1}}}}) {
+          const auto first = static_cast<std::uint32_t>(draw.attributes.size());
+          for (const glm::dvec2& c : corners) draw.attributes.push_back({c.x + jitter(), c.y + jitter(), z + jitter()});
+          draw.triangles.push_back({first, first + 1, first + 2});
+        }
+      }
+    }
+  }
+  return draw;
+}
+
+TEST(CpuQuadPairs, PairedQuadsGiveWhatEachBlockAloneGives) {
+  if (kQuads == 1) GTEST_SKIP() << "one quad per lane vector in this build (lanes.h): nothing is paired";
+  DrawState draw = layered_small_triangles();
+  PrimitiveList primitives;
+  process_geometry(draw, 0, kTileSize, kTileSize, primitives);
+  const std::vector<DrawState> draws = {draw};
+  // The tile as render_tile shades it, and with every block shaded alone.
+  auto shade_tile = [&](bool alone, std::size_t& paired) {
+    TileTarget target;
+    target.begin(OutputFormat::exr, 0, 0, kTileSize, kTileSize, glm::vec4(0.0f));
+    QuadTextures textures;
+    VaryingScratch varyings;
+    QuadPairs pairs;
+    for (const RasterTriangle& t : primitives.triangles) {
+      for_each_quad(t, PixelRect{0, 0, kTileSize, kTileSize}, [&](const Quad& q) {
+        pairs.shade(q, t, draws[0], target, textures, varyings);
+        if (alone) pairs.flush(target, textures, varyings);
+      });
+    }
+    pairs.flush(target, textures, varyings);
+    paired = pairs.paired();
+    return target;
+  };
+  std::size_t paired = 0, paired_alone = 0;
+  const TileTarget together = shade_tile(false, paired), alone = shade_tile(true, paired_alone);
+  EXPECT_GT(paired, 500u);
+  EXPECT_EQ(paired_alone, 0u);
+  Framebuffer fb(kTileSize, kTileSize, OutputFormat::exr, glm::dvec4(0.0), /*keep_depth=*/true);
+  render_tiles(bin_primitives(primitives, kTileSize, kTileSize), primitives, draws, fb, 1);
+  int front = 0;  // pixels of the third layer
+  for (int y = 0; y < kTileSize; ++y) {
+    for (int x = 0; x < kTileSize; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(together.color(x, y)[c]), std::bit_cast<std::uint32_t>(alone.color(x, y)[c]))
+            << x << "," << y << " channel " << c;
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(fb.color(x, y)[c]), std::bit_cast<std::uint32_t>(alone.color(x, y)[c]))
+            << x << "," << y << " channel " << c;
+      }
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(together.depth(x, y)), std::bit_cast<std::uint64_t>(alone.depth(x, y)));
+      front += std::abs(alone.color(x, y)[2] + 0.4f) < 0.02f;
+    }
+  }
+  EXPECT_GT(front, 3000);  // the third layer covers nearly all
 }
 
 // An RGBA8 target stores byte k as the float k / 255.0f (what to_float()
