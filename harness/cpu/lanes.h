@@ -88,7 +88,7 @@ inline Lanes floor(const Lanes& x) { return each_lane(x, [](double v) { return s
 // AVX-512's one instruction is the same conversion).
 inline Lanes to_lanes(const LaneInts& i) {
 #if defined(__AVX512F__)
-  return _mm512_cvtepi32_pd((__m256i)i);
+  return _mm512_maskz_cvtepi32_pd(0xFF, (__m256i)i);  // (the masked form: as sqrt below)
 #else
   return __builtin_convertvector(i, Lanes);
 #endif
