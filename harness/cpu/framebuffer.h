@@ -141,20 +141,25 @@ inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, c
   auto store = [&](int k, const void* pixel) {
     if (fragments == kAllLanes || (fragments & (1u << k))) std::memcpy(&color_[4 * lane_offset(q, k)], pixel, 16);
   };
-  if constexpr (kLanes == 4) {  // transposed by shuffles: one store per pixel
-    const detail::LaneFloats rg01 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
-    const detail::LaneFloats ba01 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
-    const detail::LaneFloats rg23 = __builtin_shuffle(c[0], c[1], LaneInts{2, 6, 3, 7});
-    const detail::LaneFloats ba23 = __builtin_shuffle(c[2], c[3], LaneInts{2, 6, 3, 7});
-    const std::array<detail::LaneFloats, kLanes> pixels = {
-        __builtin_shuffle(rg01, ba01, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg01, ba01, LaneInts{2, 3, 6, 7}),
-        __builtin_shuffle(rg23, ba23, LaneInts{0, 1, 4, 5}), __builtin_shuffle(rg23, ba23, LaneInts{2, 3, 6, 7})};
-    for (int k = 0; k < kLanes; ++k) store(k, &pixels[k]);
-  } else {
-    for (int k = 0; k < kLanes; ++k) {
-      const std::array<float, 4> pixel = {c[0][k], c[1][k], c[2][k], c[3][k]};
-      store(k, pixel.data());
-    }
+  // Transposed by shuffles (within each 4-lane half with two quads: pixel k
+  // and k + 4 share a vector), one store per pixel.
+#if defined(__AVX512F__)
+  const detail::LaneFloats rg0 = __builtin_shuffle(c[0], c[1], LaneInts{0, 8, 1, 9, 4, 12, 5, 13});
+  const detail::LaneFloats ba0 = __builtin_shuffle(c[2], c[3], LaneInts{0, 8, 1, 9, 4, 12, 5, 13});
+  const detail::LaneFloats rg1 = __builtin_shuffle(c[0], c[1], LaneInts{2, 10, 3, 11, 6, 14, 7, 15});
+  const detail::LaneFloats ba1 = __builtin_shuffle(c[2], c[3], LaneInts{2, 10, 3, 11, 6, 14, 7, 15});
+  const LaneInts first = {0, 1, 8, 9, 4, 5, 12, 13}, second = {2, 3, 10, 11, 6, 7, 14, 15};
+#else
+  const detail::LaneFloats rg0 = __builtin_shuffle(c[0], c[1], LaneInts{0, 4, 1, 5});
+  const detail::LaneFloats ba0 = __builtin_shuffle(c[2], c[3], LaneInts{0, 4, 1, 5});
+  const detail::LaneFloats rg1 = __builtin_shuffle(c[0], c[1], LaneInts{2, 6, 3, 7});
+  const detail::LaneFloats ba1 = __builtin_shuffle(c[2], c[3], LaneInts{2, 6, 3, 7});
+  const LaneInts first = {0, 1, 4, 5}, second = {2, 3, 6, 7};
+#endif
+  const std::array<detail::LaneFloats, 4> pixels = {__builtin_shuffle(rg0, ba0, first), __builtin_shuffle(rg0, ba0, second),
+                                                    __builtin_shuffle(rg1, ba1, first), __builtin_shuffle(rg1, ba1, second)};
+  for (int k = 0; k < kLanes; ++k) {
+    store(k, reinterpret_cast<const float*>(&pixels[static_cast<std::size_t>(k % 4)]) + 4 * (k / 4));
   }
 }
 

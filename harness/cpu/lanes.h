@@ -97,9 +97,9 @@ inline Lanes to_lanes(const LaneInts& i) {
 inline Lanes abs(const Lanes& x) { return (Lanes)((LaneMask)x & INT64_MAX); }
 // Bit k of `bits` as lane k's mask.
 inline LaneMask lane_mask(unsigned bits) {
-  LaneMask m;
-  for (int k = 0; k < kLanes; ++k) m[k] = -std::int64_t((bits >> k) & 1);
-  return m;
+  LaneMask bit;  // bit k in lane k
+  for (int k = 0; k < kLanes; ++k) bit[k] = std::int64_t{1} << k;
+  return ((LaneMask{} + bits) & bit) != 0;
 }
 // Lane k's mask as bit k.
 inline unsigned lane_bits(LaneMask m) {

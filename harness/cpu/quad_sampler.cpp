@@ -251,6 +251,7 @@ struct LaneFaceAxes {
 struct LaneFaces {
   std::array<LaneMask, 6> is;  // is[f]: the lanes on face f
   std::array<int, kLanes> face;
+  int single = -1;  // the face of every lane (most quads), or -1
 };
 
 // major_axis_face per lane: the same comparisons, so ties and the zero
@@ -265,12 +266,25 @@ LaneFaces select_faces(const QuadCoord3& r) {
           y_major & ~(r[1] >= 0.0), z_major & (r[2] >= 0.0), z_major & ~(r[2] >= 0.0)};
   // face = 2 * axis + (negative), from the masks (-1 where set).
   const LaneMask face = -(f.is[1] | f.is[3] | f.is[5]) - 2 * y_major - 4 * z_major;
-  for (int k = 0; k < kLanes; ++k) f.face[k] = static_cast<int>(face[k]);
+  const LaneInts faces = __builtin_convertvector(face, LaneInts);
+  std::memcpy(f.face.data(), &faces, sizeof faces);
+  for (int i = 0; i < 6; ++i) {
+    if (lane_bits(f.is[static_cast<std::size_t>(i)]) == kAllLanes) f.single = i;
+  }
   return f;
 }
 
 LaneFaceAxes face_axes(const LaneFaces& f, const Lanes& x, const Lanes& y, const Lanes& z) {
   // +x: (-z, -y, x)  -x: (z, -y, -x)  +y: (x, z, y)  -y: (x, -z, -y)  +z: (x, -y, z)  -z: (-x, -y, -z)
+  switch (f.single) {  // one face: its axes without the selects (the same values)
+    case 0: return {-z, -y, x};
+    case 1: return {z, -y, -x};
+    case 2: return {x, z, y};
+    case 3: return {x, -z, -y};
+    case 4: return {x, -y, z};
+    case 5: return {-x, -y, -z};
+    default: break;
+  }
   const Lanes sc = select(f.is[0], -z, select(f.is[1], z, select(f.is[5], -x, x)));
   const Lanes tc = select(f.is[2], z, select(f.is[3], -z, -y));
   const Lanes ma = select(f.is[0], x, select(f.is[1], -x, select(f.is[2], y, select(f.is[3], -y, select(f.is[4], z, -z)))));
@@ -289,6 +303,10 @@ QuadCoord2 face_coord_derivative(const LaneFaceAxes& a, const LaneFaceAxes& d) {
 // Level 0 of each lane's face.
 LaneLevels face_levels0(const CubeMips& mips, const LaneFaces& faces) {
   LaneLevels level0;
+  if (faces.single >= 0) {
+    level0.fill(&mips[static_cast<std::size_t>(faces.single)].levels[0]);
+    return level0;
+  }
   for (int k = 0; k < kLanes; ++k) level0[k] = &mips[static_cast<std::size_t>(faces.face[k])].levels[0];
   return level0;
 }
@@ -380,7 +398,7 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
                          select(on_axis, broadcast(0.5), 0.5 * (a.tc / a.ma + 1.0))};
   const LaneFaceAxes ax = face_axes(faces, ddx[0], ddx[1], ddx[2]), ay = face_axes(faces, ddy[0], ddy[1], ddy[2]);
   const LaneLevels level0 = face_levels0(mips, faces);
-  const bool one = one_level(level0);
+  const bool one = faces.single >= 0;  // (lanes on two faces read two levels)
   const Lanes width = lane_widths(level0, one), height = lane_heights(level0, one);
   LevelChoice c;
   c.fine = c.coarse = level0;  // magnified everywhere (the backdrop, mostly): level 0 of each face
