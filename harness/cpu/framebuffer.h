@@ -166,12 +166,23 @@ inline void TileTarget::write_quad_color(const QuadPos& q, unsigned fragments, c
 inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
   bool inside = true;  // every quad inside the rectangle
   for (const QuadSpot& s : q.quad) inside = inside && s.x + 1 < x1_ && s.y + 1 < y1_;
-  Lanes d;
-  if (inside) {
+  if (inside) {  // each quad's two rows, two depths each (lanes 4q, 4q + 1 and 4q + 2, 4q + 3)
+    const double* row0 = &depth_[q.quad[0].offset];
+#if defined(__AVX512F__)
+    const double* row1 = &depth_[q.quad[kQuads - 1].offset];
+    __m512d d = _mm512_castpd128_pd512(_mm_loadu_pd(row0));
+    d = _mm512_insertf64x2(d, _mm_loadu_pd(row0 + stride_), 1);
+    d = _mm512_insertf64x2(d, _mm_loadu_pd(row1), 2);
+    return _mm512_insertf64x2(d, _mm_loadu_pd(row1 + stride_), 3);
+#elif defined(__AVX__)
+    return _mm256_loadu2_m128d(row0 + stride_, row0);
+#else
+    Lanes d;
     for (int k = 0; k < kLanes; ++k) d[k] = depth_[lane_offset(q, k)];
     return d;
+#endif
   }
-  d = broadcast(1.0);  // lanes outside the rectangle (its right or top edge)
+  Lanes d = broadcast(1.0);  // lanes outside the rectangle (its right or top edge)
   for (int k = 0; k < kLanes; ++k) {
     const QuadSpot& s = q.quad[static_cast<std::size_t>(k / kQuadLanes)];
     if (s.x + (k & 1) < x1_ && s.y + ((k >> 1) & 1) < y1_) d[k] = depth_[lane_offset(q, k)];
@@ -180,8 +191,8 @@ inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
 }
 
 inline void TileTarget::set_quad_depth(const QuadPos& q, unsigned fragments, const Lanes& depth) {
-  if (fragments == kAllLanes) {
-    for (int k = 0; k < kLanes; ++k) depth_[lane_offset(q, k)] = depth[k];
+  if (fragments == kAllLanes) {  // two depths at a time, as quad_depth reads them
+    for (int k = 0; k < kLanes; k += 2) std::memcpy(&depth_[lane_offset(q, k)], reinterpret_cast<const double*>(&depth) + k, 16);
     return;
   }
   for (int k = 0; k < kLanes; ++k) {

@@ -42,8 +42,10 @@ void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const Qua
   const auto vertex = [&](int quad, int j) {
     return draw.vertices[q.id[static_cast<std::size_t>(quad)][static_cast<std::size_t>(j)]].varyings.data();
   };
-  bool one_triangle = true;
-  for (int quad = 1; quad < kQuads; ++quad) one_triangle = one_triangle && q.id[static_cast<std::size_t>(quad)] == q.id[0];
+  bool one_triangle = true;  // (vertex by vertex: std::array's == calls memcmp)
+  for (std::size_t quad = 1; quad < kQuads; ++quad) {
+    for (std::size_t j = 0; j < 3; ++j) one_triangle = one_triangle && q.id[quad][j] == q.id[0][j];
+  }
   if (one_triangle) {
     interpolate(weights, vertex(0, 0), vertex(0, 1), vertex(0, 2), draw.vertex->varying_count,
                 draw.fragment->varyings, varyings.data());
