@@ -406,8 +406,12 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
   if (!magnified_by_bound(a, ax, ay, width, height, model)) {
     const Lanes lambda =
         filter_lambda(width, height, face_coord_derivative(a, ax), face_coord_derivative(a, ay), lanes, model);
-    if (any(lambda > 0.0)) {
-      for (int k = 0; k < kLanes; ++k) choose_level(mips[static_cast<std::size_t>(faces.face[k])], lambda[k], k, model, c);
+    if (any(lambda > 0.0)) {  // the lanes not sampled read the first sampled lane's levels (often one level for all)
+      const int first = lanes != 0 ? std::countr_zero(lanes) : 0;
+      for (int k = 0; k < kLanes; ++k) {
+        const int from = (lanes >> k) & 1u ? k : first;
+        choose_level(mips[static_cast<std::size_t>(faces.face[from])], lambda[from], k, model, c);
+      }
     }
   }
   return filter_chosen(c, Wrap::clamp_to_edge, st, lanes, model, channels);

@@ -60,12 +60,17 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) 
   if (mips == nullptr) fail("2D texture unit not bound");
   // One level of detail serves the four fragments.
   const Image8& level0 = mips->levels[0];
-  std::array<double, kQuads> lambda;
-  for (int q = 0; q < kQuads; ++q) {  // (a quad not sampled needs none)
-    const bool sampled = (fragments >> (q * kQuadLanes)) & 0xFu;
-    lambda[q] = sampled ? filter_lambda({level0.width, level0.height}, ddx(st, q, derivative_scale_),
-                                        ddy(st, q, derivative_scale_), model_)
-                        : 0.0;
+  std::array<double, kQuads> lambda{};
+  int sampled = 0;  // a quad that is sampled
+  for (int q = 0; q < kQuads; ++q) {
+    if ((fragments >> (q * kQuadLanes)) & 0xFu) {
+      sampled = q;
+      lambda[q] = filter_lambda({level0.width, level0.height}, ddx(st, q, derivative_scale_),
+                                ddy(st, q, derivative_scale_), model_);
+    }
+  }
+  for (int q = 0; q < kQuads; ++q) {  // a quad not sampled reads another's levels (one level for the lanes)
+    if (((fragments >> (q * kQuadLanes)) & 0xFu) == 0) lambda[q] = lambda[sampled];
   }
   return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_, channels);
 }
