@@ -18,8 +18,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-# -Wno-restrict: GCC 12's false positive on "literal" + std::string (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+# -Wno-restrict, -Wno-stringop-overflow: GCC 12's false positives on "literal" +
+# std::string (GCC bug 105329; the second shows with link-time optimisation).
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict
+                    -Wno-stringop-overflow)
 
 # The CPU reference computes each quad's four fragments in vector lanes
 # (harness/cpu/lanes.h). Its pixels must not depend on the instruction set:
@@ -50,6 +52,19 @@ if(SHEEN_AVX2 AND SHEEN_HOST_HAS_AVX2 AND SHEEN_AVX512)
 endif()
 if(NOT SHEEN_HOST_HAS_AVX2)
   add_compile_options(-Wno-psabi)  # 32-byte lane vectors passed without AVX: an ABI note, not a problem
+endif()
+
+# Link-time optimisation in Release builds: the quad walk, the quad shading
+# and the texture lookups sit in files of their own (one concept per file);
+# inlining across them measured 4 to 6% shorter frames (docs/benchmarks.md).
+option(SHEEN_LTO "Link-time optimisation in Release builds" ON)
+if(SHEEN_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT SHEEN_IPO_SUPPORTED LANGUAGES CXX)
+  if(SHEEN_IPO_SUPPORTED)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    add_link_options(-Wno-stringop-overflow)  # the link compiles: the same false positive (above)
+  endif()
 endif()
 
 add_subdirectory(harness)

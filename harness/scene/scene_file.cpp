@@ -41,7 +41,10 @@ std::string describe(const json& value) {
 
 std::string join(std::span<const std::string_view> names) {
   std::string out;
-  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  for (std::string_view n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
   return out;
 }
 
