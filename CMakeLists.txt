@@ -52,6 +52,7 @@ if(SHEEN_AVX2 AND SHEEN_HOST_HAS_AVX2 AND SHEEN_AVX512)
 endif()
 if(NOT SHEEN_HOST_HAS_AVX2)
   add_compile_options(-Wno-psabi)  # 32-byte lane vectors passed without AVX: an ABI note, not a problem
+  add_link_options(-Wno-psabi)     # (and in the link-time optimisation's compile)
 endif()
 
 # Link-time optimisation in Release builds: the quad walk, the quad shading

@@ -167,14 +167,15 @@ inline Lanes TileTarget::quad_depth(const QuadPos& q) const {
   bool inside = true;  // every quad inside the rectangle
   for (const QuadSpot& s : q.quad) inside = inside && s.x + 1 < x1_ && s.y + 1 < y1_;
   if (inside) {  // each quad's two rows, two depths each (lanes 4q, 4q + 1 and 4q + 2, 4q + 3)
-    const double* row0 = &depth_[q.quad[0].offset];
 #if defined(__AVX512F__)
+    const double* row0 = &depth_[q.quad[0].offset];
     const double* row1 = &depth_[q.quad[kQuads - 1].offset];
     __m512d d = _mm512_castpd128_pd512(_mm_loadu_pd(row0));
     d = _mm512_insertf64x2(d, _mm_loadu_pd(row0 + stride_), 1);
     d = _mm512_insertf64x2(d, _mm_loadu_pd(row1), 2);
     return _mm512_insertf64x2(d, _mm_loadu_pd(row1 + stride_), 3);
 #elif defined(__AVX__)
+    const double* row0 = &depth_[q.quad[0].offset];
     return _mm256_loadu2_m128d(row0 + stride_, row0);
 #else
     Lanes d;
