@@ -33,14 +33,15 @@ inline QuadWeights perspective_weights(const RasterTriangle& t, const QuadWeight
   return {p0 / sum, p1 / sum, p2 / sum};
 }
 
-// out[i] = sum of weight_k * vertex_k[i], for the i < count whose bit is set
+// out[i] = sum of weight_k * vertex(k, i), for the i < count whose bit is set
 // in `read` (the varyings the fragment twin reads); the others are left as
-// they are.
-inline void interpolate(const QuadWeights& weight, const double* v0, const double* v1, const double* v2,
-                        int count, unsigned read, Lanes* out) {
+// they are. vertex(k, i) is varying i of vertex k: a double for every lane
+// (one triangle), or lanes (each quad its own triangle's vertex).
+template <class Vertex>
+void interpolate(const QuadWeights& weight, Vertex&& vertex, int count, unsigned read, Lanes* out) {
   for (unsigned m = read & ((1u << count) - 1); m != 0; m &= m - 1) {
     const int i = std::countr_zero(m);
-    out[i] = weight[0] * v0[i] + weight[1] * v1[i] + weight[2] * v2[i];
+    out[i] = weight[0] * vertex(0, i) + weight[1] * vertex(1, i) + weight[2] * vertex(2, i);
   }
 }
 

@@ -88,7 +88,7 @@ inline Lanes floor(const Lanes& x) { return each_lane(x, [](double v) { return s
 // AVX-512's one instruction is the same conversion).
 inline Lanes to_lanes(const LaneInts& i) {
 #if defined(__AVX512F__)
-  return _mm512_maskz_cvtepi32_pd(0xFF, (__m256i)i);  // (the masked form: as sqrt below)
+  return _mm512_maskz_cvtepi32_pd(0xFF, (__m256i)i);  // (the masked form, as sqrt above)
 #else
   return __builtin_convertvector(i, Lanes);
 #endif
@@ -114,5 +114,7 @@ inline unsigned lane_bits(LaneMask m) {
 #endif
 }
 inline bool any(LaneMask m) { return lane_bits(m) != 0; }
+// Quad q's four bits of a lane bit mask (bit k: lane 4 q + k).
+inline unsigned quad_bits(unsigned lanes, int q) { return (lanes >> (q * kQuadLanes)) & 0xFu; }
 
 }  // namespace sheen::cpu

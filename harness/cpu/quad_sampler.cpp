@@ -384,7 +384,7 @@ bool cube_quad_magnified_by_bound(const CubeMips& mips, const QuadCoord3& r, con
                                   const glm::dvec3& ddy, TextureModel model) {
   const LaneFaces faces = select_faces(r);
   const LaneLevels level0 = face_levels0(mips, faces);
-  const bool one = one_level(level0);
+  const bool one = faces.single >= 0;
   return magnified_by_bound(face_axes(faces, r[0], r[1], r[2]), face_axes(faces, ddx), face_axes(faces, ddy),
                             lane_widths(level0, one), lane_heights(level0, one), model);
 }

@@ -20,46 +20,32 @@ unsigned depth_test(const QuadInput& q, const TileTarget& target) {
   return q.mask & lane_bits(q.depth < target.quad_depth(q.at));
 }
 
-// The lanes of quad q (-1) and the others (0).
-LaneMask quad_lanes(int q) {
-  LaneMask m;
-  for (int k = 0; k < kLanes; ++k) m[k] = k / kQuadLanes == q ? -1 : 0;
-  return m;
-}
-
-// Lane k: vertex value v[k / 4][i] (each quad's own vertex).
-Lanes per_quad(const std::array<const double*, kQuads>& v, int i) {
-  Lanes r = broadcast(v[0][i]);
-  for (int q = 1; q < kQuads; ++q) r = select(quad_lanes(q), broadcast(v[static_cast<std::size_t>(q)][i]), r);
-  return r;
-}
+// The lanes of quad q.
+LaneMask quad_lanes(int q) { return lane_mask(0xFu << (q * kQuadLanes)); }
 
 // The twin on the lanes' fragments with vertex weights `weights`; colour and
 // depth of the `passed` ones written.
 void shade(const QuadInput& q, unsigned passed, const DrawState& draw, const QuadWeights& weights, TileTarget& target,
            QuadTextures& textures, VaryingScratch& scratch) {
   QuadVaryings& varyings = scratch.for_draw(draw);  // the ones the twin does not read stay 0
-  const auto vertex = [&](int quad, int j) {
-    return draw.vertices[q.id[static_cast<std::size_t>(quad)][static_cast<std::size_t>(j)]].varyings.data();
-  };
+  std::array<std::array<const double*, 3>, kQuads> v;  // each quad's vertices' varyings
   bool one_triangle = true;  // (vertex by vertex: std::array's == calls memcmp)
-  for (std::size_t quad = 1; quad < kQuads; ++quad) {
-    for (std::size_t j = 0; j < 3; ++j) one_triangle = one_triangle && q.id[quad][j] == q.id[0][j];
+  for (std::size_t quad = 0; quad < kQuads; ++quad) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      v[quad][j] = draw.vertices[q.id[quad][j]].varyings.data();
+      one_triangle = one_triangle && q.id[quad][j] == q.id[0][j];
+    }
   }
+  const int count = draw.vertex->varying_count;
   if (one_triangle) {
-    interpolate(weights, vertex(0, 0), vertex(0, 1), vertex(0, 2), draw.vertex->varying_count,
-                draw.fragment->varyings, varyings.data());
+    interpolate(weights, [&](int j, int i) { return v[0][j][i]; }, count, draw.fragment->varyings, varyings.data());
   } else {  // each quad its own triangle's vertices, the same operations lane by lane
-    std::array<std::array<const double*, kQuads>, 3> v;
-    for (int j = 0; j < 3; ++j) {
-      for (int quad = 0; quad < kQuads; ++quad) v[static_cast<std::size_t>(j)][static_cast<std::size_t>(quad)] = vertex(quad, j);
-    }
-    const unsigned read = draw.fragment->varyings & ((1u << draw.vertex->varying_count) - 1);
-    for (unsigned m = read; m != 0; m &= m - 1) {
-      const int i = std::countr_zero(m);
-      varyings[static_cast<std::size_t>(i)] =
-          weights[0] * per_quad(v[0], i) + weights[1] * per_quad(v[1], i) + weights[2] * per_quad(v[2], i);
-    }
+    const auto per_quad = [&](int j, int i) {
+      Lanes r = broadcast(v[0][j][i]);
+      for (int quad = 1; quad < kQuads; ++quad) r = select(quad_lanes(quad), broadcast(v[quad][j][i]), r);
+      return r;
+    };
+    interpolate(weights, per_quad, count, draw.fragment->varyings, varyings.data());
   }
   const glsl_quad::vec4 color = run_fragment_twin(draw, varyings, passed, textures);
   target.write_quad_color(q.at, passed, {color.x, color.y, color.z, color.w});
@@ -102,13 +88,13 @@ void QuadPairs::shade(const Quad& quad, const RasterTriangle& t, const DrawState
   const QuadWeights weights = perspective_weights(t, abc);
   int quads = 0, last = 0;  // quads with a passed fragment
   for (int i = 0; i < kQuads; ++i) {
-    if ((passed >> (i * kQuadLanes)) & 0xFu) ++quads, last = i;
+    if (quad_bits(passed, i) != 0) ++quads, last = i;
   }
   if (kQuads == 1 || quads == kQuads) {
     cpu::shade(q, passed, draw, weights, target, textures, varyings);
     return;
   }
-  const unsigned bits = (passed >> (last * kQuadLanes)) & 0xFu;
+  const unsigned bits = quad_bits(passed, last);
   if (!holding_) {  // the quad waits in the first quad's lanes
     holding_ = true;
     held_.draw = &draw;

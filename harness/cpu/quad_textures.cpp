@@ -63,14 +63,14 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) 
   std::array<double, kQuads> lambda{};
   int sampled = 0;  // a quad that is sampled
   for (int q = 0; q < kQuads; ++q) {
-    if ((fragments >> (q * kQuadLanes)) & 0xFu) {
+    if (quad_bits(fragments, q) != 0) {
       sampled = q;
       lambda[q] = filter_lambda({level0.width, level0.height}, ddx(st, q, derivative_scale_),
                                 ddy(st, q, derivative_scale_), model_);
     }
   }
   for (int q = 0; q < kQuads; ++q) {  // a quad not sampled reads another's levels (one level for the lanes)
-    if (((fragments >> (q * kQuadLanes)) & 0xFu) == 0) lambda[q] = lambda[sampled];
+    if (quad_bits(fragments, q) == 0) lambda[q] = lambda[sampled];
   }
   return sample_mipmapped_quad(*mips, Wrap::repeat, st, lambda, fragments, model_, channels);
 }

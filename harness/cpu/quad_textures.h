@@ -10,9 +10,9 @@
 // Which fragments are sampled: every call before the twin's last samples
 // the derivative fragments 0, 1, 2 (of a quad with a shaded fragment) and
 // the shaded ones (a later call's derivatives may depend on its result);
-// the last call samples only the shaded ones. Lanes not sampled read zero; nothing reaches a pixel from
-// them. The twin declares its number of calls (FragmentTwin::texture_calls)
-// and end_quad checks it.
+// the last call samples only the shaded ones. Lanes not sampled read zero;
+// nothing reaches a pixel from them. The twin declares its number of calls
+// (FragmentTwin::texture_calls) and end_quad checks it.
 #include <array>
 
 #include <glm/glm.hpp>
@@ -40,7 +40,7 @@ using QuadCoord3 = std::array<Lanes, 3>;
 inline unsigned derivative_fragments(unsigned shaded) {
   unsigned fragments = 0;
   for (int q = 0; q < kQuads; ++q) {
-    if ((shaded >> (q * kQuadLanes)) & 0xFu) fragments |= 0x7u << (q * kQuadLanes);
+    if (quad_bits(shaded, q) != 0) fragments |= 0x7u << (q * kQuadLanes);
   }
   return fragments;
 }
