@@ -8,11 +8,14 @@ add_library(sheen_core STATIC ${SHEEN_LIB_SOURCES})
 target_include_directories(sheen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sheen_core PUBLIC
   SHEEN_VERSION="${PROJECT_VERSION}"
-  SHEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GLM_FORCE_CTOR_INIT)
 target_link_libraries(sheen_core PUBLIC
   PkgConfig::EGL PkgConfig::OPENGL PkgConfig::GLEW PkgConfig::STB
   OpenEXR::OpenEXR fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+
+# The source path on one file only (util/source_dir.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/source_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS SHEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB SHEEN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(sheen ${SHEEN_CLI_SOURCES})

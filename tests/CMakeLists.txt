@@ -6,9 +6,9 @@ include(GoogleTest)
 file(GLOB SHEEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(sheen_tests ${SHEEN_TEST_SOURCES})
 target_link_libraries(sheen_tests PRIVATE sheen_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(sheen_tests PRIVATE
-  SHEEN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-  SHEEN_BINARY="$<TARGET_FILE:sheen>")
+# The paths on one file's compile line only (unit/test_paths.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SHEEN_TEST_TMP_PATH=\"${CMAKE_CURRENT_BINARY_DIR}/tmp\";SHEEN_BINARY_PATH=\"$<TARGET_FILE:sheen>\"")
 add_dependencies(sheen_tests sheen)
 gtest_discover_tests(sheen_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
@@ -57,3 +57,6 @@ endforeach()
 add_test(NAME stress/suite
          COMMAND $<TARGET_FILE:sheen> stress ${SHEEN_STRESS_SCENES} --out ${CMAKE_CURRENT_BINARY_DIR}/stress-out)
 set_tests_properties(stress/suite PROPERTIES LABELS stress ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+
+# Hostile input, faults and load (docs/reliability.md).
+add_subdirectory(hostile)

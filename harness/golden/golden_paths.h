@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "util/source_dir.h"
 
 namespace sheen {
 
 struct GoldenRoots {
-  std::filesystem::path scenes = std::filesystem::path(SHEEN_SOURCE_DIR) / "scenes";
-  std::filesystem::path golden = std::filesystem::path(SHEEN_SOURCE_DIR) / "golden";
+  std::filesystem::path scenes = std::filesystem::path(kSourceDir) / "scenes";
+  std::filesystem::path golden = std::filesystem::path(kSourceDir) / "golden";
 };
 
 struct GoldenPaths {

@@ -8,6 +8,7 @@
 #include "golden/golden_paths.h"
 #include "grade/child_process.h"
 #include "grade/grade_report.h"
+#include "util/source_dir.h"
 
 namespace sheen {
 
@@ -26,7 +27,7 @@ struct GradeOptions {
   std::filesystem::path variant_cache;
   std::filesystem::path self = "/proc/self/exe";  // the sheen binary the children run
   // The reference shaders blame grades against (docs/grading.md, "Blame").
-  std::filesystem::path reference = std::filesystem::path(SHEEN_SOURCE_DIR) / "glsl";
+  std::filesystem::path reference = std::filesystem::path(kSourceDir) / "glsl";
 };
 
 // OUT: --out, or out/grade/<dir name>.

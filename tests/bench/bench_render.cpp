@@ -12,11 +12,12 @@
 #include "gl/gl_renderer.h"
 #include "scene/scene_file.h"
 #include "util/malloc_policy.h"
+#include "util/source_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kSource = SHEEN_SOURCE_DIR;
+const fs::path kSource = sheen::kSourceDir;
 
 sheen::AssetLibrary& assets() {
   static sheen::AssetLibrary library;

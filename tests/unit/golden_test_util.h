@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include "test_paths.h"
 
 namespace sheen::golden_test {
 namespace fs = std::filesystem;

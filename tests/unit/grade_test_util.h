@@ -15,6 +15,7 @@
 #include "golden_test_util.h"
 #include "grade/grade_result.h"
 #include "grade/submission_files.h"
+#include "test_paths.h"
 
 namespace sheen::grade_test {
 namespace fs = std::filesystem;

@@ -17,6 +17,7 @@
 #include "assets/procedural.h"
 #include "image/image_io.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -18,6 +18,7 @@
 #include "bench/pareto.h"
 #include "gl/gl_renderer.h"
 #include "scene/scene_file.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

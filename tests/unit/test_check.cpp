@@ -5,6 +5,7 @@
 
 #include "golden_test_util.h"
 #include "image/image_io.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -16,6 +16,7 @@
 
 #include "compare/compare.h"
 #include "image/image_io.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -19,6 +19,7 @@
 #include "exact/ray_torus.h"
 #include "scene/scene_file.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

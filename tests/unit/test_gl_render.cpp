@@ -15,6 +15,7 @@
 #include "image/image_io.h"
 #include "scene/scene_file.h"
 #include "scene/scene_frame.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -11,6 +11,7 @@
 #include "image/image_io.h"
 #include "scene/scene_file.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -17,6 +17,7 @@
 #include "grade/grade_run.h"
 #include "grade/leniency.h"
 #include "grade/submission_files.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

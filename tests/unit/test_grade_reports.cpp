@@ -17,6 +17,7 @@
 #include "grade/png_data_uri.h"
 #include "image/image_io.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -16,6 +16,7 @@
 #include "grade/variant_search.h"
 #include "grade_test_util.h"
 #include "scene/scene_file.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -27,6 +27,7 @@
 
 #include "image/image_io.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

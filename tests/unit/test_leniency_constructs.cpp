@@ -12,6 +12,7 @@
 #include "gl/egl_context.h"
 #include "gl/gl_program.h"
 #include "grade/leniency.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

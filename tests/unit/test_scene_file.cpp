@@ -11,6 +11,7 @@
 #include "scene/materials.h"
 #include "scene/scene_file.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -16,6 +16,7 @@
 
 #include "assets/asset_library.h"
 #include "scene/scene_file.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -15,6 +15,7 @@
 #include "stress/nonfinite.h"
 #include "stress/predicted_error.h"
 #include "stress/stress_scene.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

@@ -19,6 +19,7 @@
 #include "scene/scene_file.h"
 #include "util/parallel.h"
 #include "util/worker_pool.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {

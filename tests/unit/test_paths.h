@@ -1,0 +1,14 @@
+#pragma once
+// The paths the tests use: this build's source tree, a scratch folder and the
+// sheen binary. Defined in test_paths.cpp only (the one file whose compile line
+// names them), so the other test objects do not depend on the checkout's path.
+#include "util/source_dir.h"
+
+namespace sheen::test {
+extern const char* const kTestTmp;  // scratch folder under the build tree
+extern const char* const kBinary;   // the sheen executable
+}  // namespace sheen::test
+
+#define SHEEN_SOURCE_DIR ::sheen::kSourceDir
+#define SHEEN_TEST_TMP ::sheen::test::kTestTmp
+#define SHEEN_BINARY ::sheen::test::kBinary
