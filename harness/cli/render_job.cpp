@@ -9,6 +9,7 @@
 #include "exact/exact_renderer.h"
 #include "golden/check_report.h"
 #include "image/image_io.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace sheen::cli {
@@ -88,15 +89,17 @@ void ensure_parent(const fs::path& file) {
   if (ec) throw Error(ExitCode::output, fmt::format("{}: cannot create directory: {}", file.parent_path().string(), ec.message()));
 }
 
-// An image is replaced atomically; replacing one is said, never silent.
+// An image is replaced atomically (a symlink, FIFO or device written through);
+// replacing one is said, never silent.
 void write_result(const fs::path& file, const ImageF& image, const nlohmann::json& metadata, std::ostream& out) {
   const bool existed = fs::exists(file);
+  const char* how = is_replaced_atomically(file) ? "replaced" : "written through";
   ensure_parent(file);
   write_image(file, file.extension() == ".png" ? keep_channels(image, 3) : image);
   fs::path sidecar = file;
   sidecar += ".json";
   write_json_file(sidecar, metadata);
-  if (existed) out << "  (replaced " << file.string() << ")\n";
+  if (existed) out << "  (" << how << " " << file.string() << ")\n";
 }
 
 nlohmann::json scene_json(const Scene& scene, const std::string& vertex_shader, const std::string& fragment_shader) {

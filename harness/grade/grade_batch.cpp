@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "golden/output_dir.h"
+#include "grade/output_lock.h"
 #include "grade/submission_files.h"
 #include "util/error.h"
 
@@ -126,6 +127,7 @@ int run_grade_batch(const BatchOptions& o, std::ostream& out) {
   for (const auto& dir : o.dirs) require_submission_dir(dir);
   const std::vector<std::string> names = submission_names(o.dirs);
   const fs::path root = batch_root(o.base);
+  const OutputLock lock(root);
   std::vector<std::size_t> positions;  // round-robin: 0-based p with p mod n = i - 1
   for (std::size_t p = static_cast<std::size_t>(o.shard.index - 1); p < o.dirs.size();
        p += static_cast<std::size_t>(o.shard.count))
@@ -185,6 +187,7 @@ int run_grade_merge(const std::vector<fs::path>& shard_dirs, const std::string& 
   if (entries.size() != *total)
     throw Error(ExitCode::input, fmt::format("--merge: {} results for {} submissions", entries.size(), *total));
   const fs::path root = out_dir.empty() ? fs::path("out/grade") : fs::path(out_dir);
+  const OutputLock lock(root);
   write_grades(root, csv, json_file, grades_doc({1, 1}, *total, entries));
   out << fmt::format("merged {} submissions from {} shards into {}\n", entries.size(), shard_dirs.size(),
                      (csv.empty() ? root / "grades.csv" : fs::path(csv)).string());

@@ -6,6 +6,7 @@
 #include "grade/grade_html.h"
 #include "grade/grade_task.h"
 #include "grade/gradescope.h"
+#include "grade/output_lock.h"
 #include "grade/submission_files.h"
 
 namespace sheen {
@@ -132,7 +133,8 @@ GradeReport new_grade_report(const GradeOptions& o) {
 
 void clear_grade_images(const GradeOptions& o) {
   std::error_code ec;
-  fs::remove_all(grade_images_folder(o), ec);
+  for (const auto& entry : fs::directory_iterator(grade_images_folder(o), ec))
+    if (is_saved_picture_name(entry.path().filename().string())) fs::remove(entry.path(), ec);
 }
 
 void write_grade_outputs(const GradeOptions& o, const GradeReport& report) {
@@ -148,6 +150,7 @@ void write_grade_outputs(const GradeOptions& o, const GradeReport& report) {
 
 int run_grade(const GradeOptions& o, std::ostream& out) {
   require_submission_dir(o.dir);
+  const OutputLock lock(grade_output_folder(o));
   GradeReport report = new_grade_report(o);
   clear_grade_images(o);
   out << "grading " << o.dir.string() << (o.strict ? " (strict)" : "") << "\n" << grade_table_header() << "\n";

@@ -39,7 +39,8 @@ std::filesystem::path variant_cache_folder(const GradeOptions& options);
 
 // An empty report (no tasks yet) for options.dir.
 GradeReport new_grade_report(const GradeOptions& options);
-// Removes the previous run's pictures, so a report never shows stale ones.
+// Removes the previous run's pictures (is_saved_picture_name: nothing else,
+// so a file sheen did not write survives), so a report never shows stale ones.
 void clear_grade_images(const GradeOptions& options);
 // Task N: its files checked, then graded in a child process (which saves its
 // pictures under grade_images_folder); a partial or failing task is blamed
@@ -53,8 +54,8 @@ std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_nam
 // OUT/grade.json, the HTML report, and --json / --gradescope when given.
 void write_grade_outputs(const GradeOptions& options, const GradeReport& report);
 
-// Prints the table and writes the outputs above. Returns 0 if every task
-// passes, 1 otherwise. Error(input) for a missing or empty DIR.
+// Prints the table and writes the outputs above, holding OUT's OutputLock.
+// Returns 0 if every task passes, 1 otherwise. Error(input) for a missing or empty DIR.
 int run_grade(const GradeOptions& options, std::ostream& out);
 
 }  // namespace sheen

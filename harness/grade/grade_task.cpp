@@ -16,6 +16,7 @@
 #include "grade/leniency.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
+#include "util/atomic_file.h"
 
 namespace sheen {
 namespace fs = std::filesystem;
@@ -36,6 +37,9 @@ struct Judged {
   const ImageF* golden;
   const ImageF* envelope;
 };
+
+// SCENE + this is a saved picture's file name.
+std::string picture_suffix(const std::string& kind) { return "." + kind + ".png"; }
 
 long long count_nonfinite(const ImageF& image) {
   long long count = 0;
@@ -175,7 +179,16 @@ void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grad
 }  // namespace
 
 fs::path saved_picture(const fs::path& save_dir, const std::string& scene, const std::string& kind) {
-  return save_dir / (scene + "." + kind + ".png");
+  return save_dir / (scene + picture_suffix(kind));
+}
+
+bool is_saved_picture_name(const std::string& file_name) {
+  const std::string name = temporary_file_target(file_name).value_or(file_name);
+  for (const char* kind : {"render", "mask"}) {
+    const std::string suffix = picture_suffix(kind);
+    if (name.size() > suffix.size() && name.ends_with(suffix)) return true;
+  }
+  return false;
 }
 
 std::vector<fs::path> grading_scenes(const GoldenRoots& roots, int task) {

@@ -34,6 +34,11 @@ struct TaskInput {
 std::filesystem::path saved_picture(const std::filesystem::path& save_dir, const std::string& scene,
                                     const std::string& kind);
 
+// True for a file name saved_picture gives ("SCENE.render.png",
+// "SCENE.mask.png") and for write_file_atomic's temporary files of those:
+// the only files a new run removes from a reused --save folder.
+bool is_saved_picture_name(const std::string& file_name);
+
 // The grading scenes of task N: roots.scenes/grading/NN_*.json, sorted.
 std::vector<std::filesystem::path> grading_scenes(const GoldenRoots& roots, int task);
 

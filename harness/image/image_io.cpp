@@ -35,13 +35,7 @@ void throw_write_error(const std::filesystem::path& file, const std::string& rea
 }
 
 void write_bytes_atomic(const std::filesystem::path& file, const Bytes& bytes) {
-  write_file_atomic(file, [&](const std::filesystem::path& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (f == nullptr) throw_write_error(file, std::strerror(errno));
-    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    const int write_errno = errno;
-    if (std::fclose(f) != 0 || !written) throw_write_error(file, std::strerror(written ? errno : write_errno));
-  });
+  write_bytes_file(file, bytes.data(), bytes.size(), "cannot write image");
 }
 
 void require_regular_file(const std::filesystem::path& file) {

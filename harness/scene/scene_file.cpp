@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/materials.h"
+#include "scene/scene_name.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -443,6 +444,7 @@ Scene scene_from_json(const json& document, const std::filesystem::path& file) {
   s.file = file;
   s.name = file.empty() ? "default" : file.stem().string();
   if (auto v = root.get("name")) s.name = v->text();
+  require_safe_scene_name(s.name, label);
   read_sections(root, s);
   return s;
 }

@@ -41,7 +41,10 @@ inline const Graded& graded(const std::string& name, const std::string& args = "
   const std::string key = name + " " + args;
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   if (dir.empty()) dir = submissions() / name;
-  const fs::path work = tmp_dir("sub_" + name + (args.empty() ? "" : "_args"));
+  // Per test suite: ctest may run two suites' gradings of one submission at
+  // once, and one --out takes one grading at a time (docs/grading.md).
+  const std::string suite = ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name();
+  const fs::path work = tmp_dir(suite + "/sub_" + name + (args.empty() ? "" : "_args"));
   const std::string line = std::string(SHEEN_BINARY) + " grade " + dir.string() + " --out " + (work / "out").string() +
                            " --json " + (work / "result.json").string() + " " + args + " >" +
                            (work / "log.txt").string() + " 2>&1";

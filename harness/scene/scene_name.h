@@ -1,0 +1,23 @@
+#pragma once
+// A scene's name becomes a file name: `render -o DIR` writes DIR/NAME.png and
+// its sidecar, the grader saves NAME.render.png, the variant cache makes a
+// folder NAME/. So a name must be one path component that stays in its folder.
+#include <cstddef>
+#include <string>
+
+namespace sheen {
+
+// NAME_MAX is 255 bytes on Linux; the longest name sheen derives from a scene
+// name is the temporary file of a picture, ".NAME.render.png.tmp-PID-N"
+// (about 40 bytes more).
+inline constexpr std::size_t kMaxSceneNameBytes = 200;
+
+// Error(ExitCode::input) "LABEL: name "...": WHY" unless `name` is a file
+// name that cannot leave its folder: not empty, not "." or "..", no '/' (the
+// one byte besides NUL that POSIX forbids in a file name), no control
+// character (a NUL ends the name; others garble messages and listings), at
+// most kMaxSceneNameBytes. Refused, not rewritten: a sanitised name would
+// write a file the scene's author did not ask for.
+void require_safe_scene_name(const std::string& name, const std::string& label);
+
+}  // namespace sheen
