@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "golden/output_dir.h"
+#include "grade/csv_cell.h"
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
 #include "util/error.h"
@@ -52,22 +53,19 @@ class Progress {
   std::mutex mutex_;
 };
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 nlohmann::json grades_doc(const Shard& shard, std::size_t total, nlohmann::json entries) {
   return {{"shard", {{"index", shard.index}, {"count", shard.count}}}, {"total", total}, {"submissions", entries}};
 }
 
+// The CSV is made from the JSON as written (invalid UTF-8 in a folder name
+// replaced by U+FFFD, as json_text does), which is what --merge reads back:
+// an unsharded run and a merge of its shards write the same bytes.
 void write_grades(const fs::path& out_dir, const std::string& csv, const std::string& json_file,
                   const nlohmann::json& doc) {
   make_output_dir(out_dir);
-  write_grade_json(json_file.empty() ? out_dir / "grades.json" : fs::path(json_file), doc);
-  write_text_file(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(doc));
+  const nlohmann::json written = nlohmann::json::parse(json_text(doc));
+  write_grade_json(json_file.empty() ? out_dir / "grades.json" : fs::path(json_file), written);
+  write_text_file(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(written));
 }
 
 // Every task of every submission, submission-major, on `jobs` threads; each
@@ -202,11 +200,11 @@ std::string grades_csv(const nlohmann::json& grades) {
   text += "\n";
   for (const auto& e : grades.at("submissions")) {
     const nlohmann::json& g = e.at("grade");
-    text += csv_field(e.at("dir").get<std::string>()) + fmt::format(",{:.2f}", g.at("score").get<double>());
+    text += csv_cell(e.at("dir").get<std::string>()) + fmt::format(",{:.2f}", g.at("score").get<double>());
     for (const auto& t : g.at("tasks")) text += fmt::format(",{:.2f}", t.at("score").get<double>());
     for (const auto& t : g.at("tasks")) text += "," + t.at("status").get<std::string>();
-    for (const auto& t : g.at("tasks")) text += "," + csv_field(t.value("variant", std::string("none")));
-    for (const auto& t : g.at("tasks")) text += "," + csv_field(t.value("/blame/file"_json_pointer, std::string()));
+    for (const auto& t : g.at("tasks")) text += "," + csv_cell(t.value("variant", std::string("none")));
+    for (const auto& t : g.at("tasks")) text += "," + csv_cell(t.value("/blame/file"_json_pointer, std::string()));
     text += "\n";
   }
   return text;

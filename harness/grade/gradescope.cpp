@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "grade/plain_text.h"
 #include "grade/submission_files.h"
 
 namespace sheen {
@@ -18,7 +19,7 @@ std::string gradescope_output(const TaskGrade& t) {
     text += s.reason.empty() ? "\n" : "; " + s.reason + "\n";
   }
   if (!t.log.empty()) text += "compile log:\n" + t.log + (t.log.ends_with('\n') ? "" : "\n");
-  return text;
+  return plain_text(text);
 }
 
 nlohmann::json gradescope_json(const GradeReport& report) {
@@ -28,7 +29,8 @@ nlohmann::json gradescope_json(const GradeReport& report) {
     tests.push_back({{"name", fmt::format("Task {}: {}", t.task, file)},
                      {"score", t.score},
                      {"max_score", 10.0},
-                     {"output", gradescope_output(t)}});
+                     {"output", gradescope_output(t)},
+                     {"output_format", kGradescopeOutputFormat}});
   }
   return {{"score", total_score(report)}, {"tests", tests}};
 }

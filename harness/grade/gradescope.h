@@ -9,12 +9,17 @@
 
 namespace sheen {
 
+// Gradescope's formats for a test's output are "text", "html", "md",
+// "simple_format" and "ansi"; "text" shows it as it is, nothing interpreted.
+inline constexpr const char* kGradescopeOutputFormat = "text";
+
 // {"score": total, "tests": [{"name": "Task N: NN_x.frag", "score", "max_score": 10,
-// "output": gradescope_output(task)}, ...]}.
+// "output": gradescope_output(task), "output_format": "text"}, ...]}.
 nlohmann::json gradescope_json(const GradeReport& report);
 
 // The text a student reads under a test: status, leniency, reason, every
-// failing scene with its metrics, and the compile log if there is one.
+// failing scene with its metrics, and the compile log if there is one;
+// plain_text (no control characters: the log quotes the student's file).
 std::string gradescope_output(const TaskGrade& task);
 
 }  // namespace sheen

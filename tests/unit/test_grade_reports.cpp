@@ -134,6 +134,7 @@ TEST(GradeReports, GradescopeJsonHasEveryTaskAndTheTotal) {
   double sum = 0.0;
   for (const auto& t : doc["tests"]) {
     EXPECT_EQ(t["max_score"], 10.0);
+    EXPECT_EQ(t["output_format"], "text");
     sum += t["score"].get<double>();
   }
   EXPECT_EQ(doc["score"].get<double>(), sum);

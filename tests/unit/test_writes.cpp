@@ -1,15 +1,22 @@
 // What sheen writes and where: scene names that would leave the output
 // folder, writes through symlinks, FIFOs and devices, the output lock, the
-// pictures a new grading removes (docs/reliability.md, promise 5).
+// pictures a new grading removes, CSV injection and Gradescope's text
+// (docs/reliability.md, promises 5 and 8).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "golden_test_util.h"
+#include "grade/csv_cell.h"
+#include "grade/grade_batch.h"
 #include "grade/grade_task.h"
+#include "grade/gradescope.h"
 #include "grade/output_lock.h"
+#include "grade/plain_text.h"
 #include "scene/scene_file.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -116,6 +123,39 @@ TEST(Writes, OutputLockRefusesASecondHolder) {
   }
   const OutputLock again(dir);  // released with the first
   EXPECT_TRUE(fs::is_regular_file(dir / kOutputLockName));
+}
+
+TEST(Writes, CsvCellsCannotStartAFormula) {
+  EXPECT_EQ(csv_cell("tests/a/sub"), "tests/a/sub");
+  EXPECT_EQ(csv_cell("a,b"), "\"a,b\"");
+  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_cell("a=b+c"), "a=b+c");
+  EXPECT_EQ(csv_cell("=HYPERLINK(\"http://x\",\"y\")"), "\"'=HYPERLINK(\"\"http://x\"\",\"\"y\"\")\"");
+  for (const std::string lead : {"+", "-", "@", "\t", "\r"}) EXPECT_EQ(csv_cell(lead + "1"), "\"'" + lead + "1\"");
+  nlohmann::json grades = {{"submissions", nlohmann::json::array()}};
+  nlohmann::json tasks = nlohmann::json::array();
+  for (int t = 0; t < 10; ++t) tasks.push_back({{"score", 0.0}, {"status", "missing-file"}});
+  grades["submissions"].push_back({{"dir", "=cmd|' /C calc'!A0"}, {"grade", {{"score", 0.0}, {"tasks", tasks}}}});
+  const std::string csv = grades_csv(grades);
+  EXPECT_NE(csv.find("\n\"'=cmd|' /C calc'!A0\",0.00,"), std::string::npos) << csv;
+}
+
+TEST(Writes, GradescopeOutputIsPlainText) {
+  EXPECT_EQ(plain_text("a\x1b[31mb\r\nc\tdé’"), "a[31mb\nc\tdé’");
+  EXPECT_EQ(plain_text(std::string("n\0u\x7fl\x01l", 7)), "null");
+  EXPECT_EQ(plain_text("c1 \xc2\x9b here"), "c1  here");
+  EXPECT_EQ(plain_text("bidi \xe2\x80\xae" "evil\xe2\x81\xa6 end"), "bidi evil end");
+  GradeReport report;
+  TaskGrade task = failed_task(2, TaskStatus::compile_error, "02_diffuse.frag: compile error");
+  task.log = "0:3(1): error: #error \x1b]0;owned\x07\x1b[2J\n";
+  report.tasks.push_back(task);
+  const nlohmann::json doc = gradescope_json(report);
+  const nlohmann::json& test = doc["tests"][0];
+  EXPECT_EQ(test["output_format"], "text");
+  const std::string output = test["output"];
+  EXPECT_EQ(output.find('\x1b'), std::string::npos) << output;
+  EXPECT_EQ(output.find('\x07'), std::string::npos) << output;
+  EXPECT_NE(output.find("#error ]0;owned[2J\n"), std::string::npos) << output;
 }
 
 }  // namespace
