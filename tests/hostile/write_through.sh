@@ -30,6 +30,11 @@ got=0
 [ "$got" -eq 1 ] || fail "exit $got, want 1: grade --json /dev/stdout"
 [ "$(head -c 7 "$WORK/stdout.txt")" = grading ] || fail "the table does not come first: $(head -3 "$WORK/stdout.txt")"
 grep -q '"submission": "empty"' "$WORK/stdout.txt" || fail "--json /dev/stdout printed no result"
+# Through a link first: run as root, a sheen that renames over its output
+# replaces the test's link here, not the machine's /dev/full.
+ln -s /dev/full "$WORK/full.json"
+expect_exit 7 "$SHEEN" grade "$WORK/empty" --out "$WORK/out" --gradescope "$WORK/full.json"
+[ -L "$WORK/full.json" ] || fail "full.json (a link to /dev/full) was replaced"
 expect_exit 7 "$SHEEN" grade "$WORK/empty" --out "$WORK/out" --gradescope /dev/full
 expect_output "^sheen: /dev/full: cannot write: No space left on device"
 [ -c /dev/full ] || fail "/dev/full is no longer a device"

@@ -89,6 +89,14 @@ TEST(Writes, RegularFilesAreReplacedAtomicallyOthersWrittenThrough) {
   EXPECT_EQ(received, "through the fifo");
   EXPECT_EQ(fs::status(dir / "fifo.json").type(), fs::file_type::fifo);
 
+  EXPECT_TRUE(is_replaced_atomically(dir / "missing.json"));
+  EXPECT_FALSE(is_replaced_atomically("/dev/null"));
+  // Through a link first, and only then the device itself: run as root, a
+  // regression replaces the test's link, never the machine's /dev/full.
+  fs::create_symlink("/dev/full", dir / "full");
+  EXPECT_EQ(error_of([&] { write_text_file(dir / "full", "x"); }).code(), ExitCode::output);
+  ASSERT_TRUE(fs::is_symlink(dir / "full"));
+  ASSERT_FALSE(is_replaced_atomically("/dev/full"));
   const Error full = error_of([] { write_text_file("/dev/full", "x"); });
   EXPECT_EQ(full.code(), ExitCode::output);
   EXPECT_NE(std::string(full.what()).find("/dev/full: cannot write: No space left on device"), std::string::npos)
