@@ -15,10 +15,10 @@ expect_exit 0 "$SHEEN" render "$scene" "${small[@]}" -o "$WORK/link.png"
 [ "$(head -c 4 "$WORK/real/target.png" | tail -c 3)" = PNG ] || fail "real/target.png is not a PNG"
 
 mkfifo "$WORK/fifo.png"
-cat "$WORK/fifo.png" >"$WORK/from_fifo.png" &
+timeout 10 cat "$WORK/fifo.png" >"$WORK/from_fifo.png" &
 reader=$!
 expect_exit 0 "$SHEEN" render "$scene" "${small[@]}" -o "$WORK/fifo.png"
-wait "$reader"
+wait "$reader" || fail "the FIFO's reader got nothing within 10 s"
 reader=
 [ -p "$WORK/fifo.png" ] || fail "fifo.png is no longer a FIFO: $(ls -l "$WORK/fifo.png")"
 cmp -s "$WORK/from_fifo.png" "$WORK/real/target.png" || fail "the FIFO's reader did not get the picture"

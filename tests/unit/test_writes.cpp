@@ -3,10 +3,9 @@
 // pictures a new grading removes, CSV injection and Gradescope's text
 // (docs/reliability.md, promises 5 and 8).
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -82,11 +81,16 @@ TEST(Writes, RegularFilesAreReplacedAtomicallyOthersWrittenThrough) {
   EXPECT_EQ(read_file(dir / "real/target.json"), "through the link");
 
   ASSERT_EQ(::mkfifo((dir / "fifo.json").c_str(), 0600), 0);
-  std::string received;
-  std::thread reader([&] { received = read_file(dir / "fifo.json"); });
+  // The reading end is open first (non-blocking), so the write finds a reader
+  // and the text fits the pipe's buffer: no thread, and a regression that
+  // renames over the FIFO fails instead of hanging.
+  const int reader = ::open((dir / "fifo.json").c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
   write_text_file(dir / "fifo.json", "through the fifo");
-  reader.join();
-  EXPECT_EQ(received, "through the fifo");
+  char received[64] = {};
+  const ssize_t n = ::read(reader, received, sizeof received);
+  ::close(reader);
+  EXPECT_EQ(std::string(received, n > 0 ? static_cast<std::size_t>(n) : 0), "through the fifo");
   EXPECT_EQ(fs::status(dir / "fifo.json").type(), fs::file_type::fifo);
 
   EXPECT_TRUE(is_replaced_atomically(dir / "missing.json"));
