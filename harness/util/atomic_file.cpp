@@ -24,7 +24,7 @@ bool all_digits(std::string_view text) {
   return !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
-void write_through_temporary(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {
+void write_via_temporary(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {
   static std::atomic<unsigned> counter{0};
   fs::path dir = target.parent_path();
   if (!dir.empty() && !fs::is_directory(dir)) {
@@ -71,7 +71,7 @@ bool is_replaced_atomically(const fs::path& target) {
 }
 
 void write_file_atomic(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {
-  if (is_replaced_atomically(target)) return write_through_temporary(target, write);
+  if (is_replaced_atomically(target)) return write_via_temporary(target, write);
   // Text already printed comes first where the target is what stdout is
   // (`--json /dev/stdout`).
   std::cout.flush();
