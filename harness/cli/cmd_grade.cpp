@@ -3,18 +3,28 @@
 // stdout. docs/grading.md.
 #include <unistd.h>
 
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <utility>
 
 #include "cli/commands.h"
 #include "grade/grade_batch.h"
+#include "grade/grade_limits.h"
 #include "grade/grade_run.h"
 #include "grade/grade_task.h"
+#include "grade/interrupt.h"
 #include "util/error.h"
+#include "util/malloc_policy.h"
 
 namespace sheen::cli {
 namespace {
+
+// With SIGXFSZ ignored, a write past a file-size limit (`ulimit -f`) fails
+// with EFBIG and is reported as an output error, exit 7, instead of killing
+// the process (SIGXFSZ's default action, POSIX signal.h); the task children
+// inherit the ignored disposition across exec.
+void fail_writes_past_the_file_size_limit() { std::signal(SIGXFSZ, SIG_IGN); }
 
 void add_grade_task_command(CLI::App& app, int& exit_code) {
   auto in = std::make_shared<TaskInput>();
@@ -31,6 +41,8 @@ void add_grade_task_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--variant-cache", in->variant_cache, "Folder of cached variant goldens (default: memory only)");
   cmd->add_option("scenes", in->scenes, "The task's grading scenes");
   cmd->callback([in, &exit_code] {
+    fail_writes_past_the_file_size_limit();
+    few_heap_arenas();  // before any thread: a task's address space stays within its floor
     std::cout << json_text(task_json(grade_task(*in))) << "\n" << std::flush;
     exit_code = 0;
   });
@@ -45,7 +57,16 @@ struct GradeCommand {
   std::string csv;
   std::string shard;
   int jobs = 1;
+  std::string timeout = "20";
+  std::string memory;  // "" = default_memory_budget()
 };
+
+// --timeout and --memory checked, and the budget shared by `jobs` children.
+ChildLimits grade_limits(const GradeCommand& c, int jobs) {
+  const double timeout = parse_timeout(c.timeout);
+  const std::uint64_t budget = c.memory.empty() ? default_memory_budget() : parse_memory(c.memory);
+  return task_limits(timeout, task_memory_limit(budget, jobs));
+}
 
 int run_grade_command(const GradeCommand& c) {
   if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
@@ -53,6 +74,7 @@ int run_grade_command(const GradeCommand& c) {
   if (c.dirs.size() == 1 && c.csv.empty() && c.shard.empty()) {
     GradeOptions o = c.o;
     o.dir = c.dirs.front();
+    o.limits = grade_limits(c, 1);  // one task at a time
     return run_grade(o, std::cout);
   }
   using Flag = std::pair<const char*, const std::string*>;
@@ -62,11 +84,24 @@ int run_grade_command(const GradeCommand& c) {
   BatchOptions b;
   b.dirs = c.dirs;
   b.base = c.o;
+  b.base.limits = grade_limits(c, c.jobs);
   b.csv = c.csv;
   b.jobs = c.jobs;
   if (!c.shard.empty()) b.shard = parse_shard(c.shard);
   b.progress = isatty(STDERR_FILENO) != 0;
   return run_grade_batch(b, std::cout);
+}
+
+// An interrupted single submission has no result: nothing is written.
+int run_interruptible(const GradeCommand& c) {
+  const InterruptHandlers handlers;
+  try {
+    return run_grade_command(c);
+  } catch (const Interrupted& e) {
+    std::cerr << "sheen: grade: interrupted by " << signal_name(e.signal())
+              << ": the submission was not graded; nothing written\n";
+    return 128 + e.signal();
+  }
 }
 
 }  // namespace
@@ -85,9 +120,13 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based)");
   cmd->add_option("--merge", c->merge, "Join these shard result folders into one CSV and JSON")->expected(1, -1);
-  cmd->add_option("--timeout", o->limits.timeout_s, "Wall-clock seconds per task before it is killed")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", c->timeout, "CPU seconds a task may use before it is killed (at most 3600)")
+      ->type_name("S")
+      ->capture_default_str();
+  cmd->add_option("--memory", c->memory,
+                  "Memory budget of the run in bytes (K, M, G suffixes), divided among --jobs "
+                  "(default: half the physical memory)")
+      ->type_name("BYTES");
   cmd->add_flag("--strict", o->strict, "Compile as written only (no leniency)");
   cmd->add_option("--golden", o->roots.golden, "Golden folder")->capture_default_str();
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder (grading scenes under grading/)")
@@ -95,7 +134,10 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--gpu", o->gpu, "EGL platform: surfaceless, device or device:N")->capture_default_str();
   cmd->add_option("--variant-cache", o->variant_cache,
                   "Folder of cached variant goldens (default OUT/variant-cache; many: ROOT/variant-cache)");
-  cmd->callback([c, &exit_code] { exit_code = run_grade_command(*c); });
+  cmd->callback([c, &exit_code] {
+    fail_writes_past_the_file_size_limit();
+    exit_code = run_interruptible(*c);
+  });
   add_grade_task_command(app, exit_code);
 }
 

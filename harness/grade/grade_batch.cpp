@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "golden/output_dir.h"
+#include "grade/interrupt.h"
 #include "grade/submission_files.h"
 #include "util/error.h"
 
@@ -33,6 +34,10 @@ struct Submission {
 class Progress {
  public:
   Progress(bool on, std::size_t total) : on_(on), total_(total) { show(); }
+  // Ends the progress line if the run stopped before every submission.
+  void end_line() {
+    if (on_ && done_ != total_) std::cerr << "\n";
+  }
   void submission_done() {
     if (!on_) return;
     std::lock_guard lock(mutex_);
@@ -63,28 +68,37 @@ nlohmann::json grades_doc(const Shard& shard, std::size_t total, nlohmann::json 
 }
 
 void write_grades(const fs::path& out_dir, const std::string& csv, const std::string& json_file,
-                  const nlohmann::json& doc) {
+                  const nlohmann::json& doc, ScoreFiles& files) {
   make_output_dir(out_dir);
-  write_grade_json(json_file.empty() ? out_dir / "grades.json" : fs::path(json_file), doc);
-  write_text_file(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(doc));
+  files.write(json_file.empty() ? out_dir / "grades.json" : fs::path(json_file), grade_json_text(doc));
+  files.write(csv.empty() ? out_dir / "grades.csv" : fs::path(csv), grades_csv(doc));
 }
 
 // Every task of every submission, submission-major, on `jobs` threads; each
-// result lands in its own slot, so the outcome does not depend on jobs.
+// result lands in its own slot, so the outcome does not depend on jobs. A
+// failure of the grader stops every task (no new one starts, the running
+// children are killed) and is rethrown; an interrupt stops them too, and a
+// submission is graded only if all its tasks finished (tasks_done).
 void grade_all(std::vector<Submission>& subs, int jobs, Progress& progress) {
   const std::size_t count = subs.size() * kTaskCount;
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  std::atomic<bool> stop{false};
   auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
+    for (std::size_t i = next++; i < count && !stop && interrupt_signal() == 0; i = next++) {
       Submission& sub = subs[i / kTaskCount];
       const int task = static_cast<int>(i % kTaskCount);
       try {
         sub.report.tasks[static_cast<std::size_t>(task)] = grade_submission_task(sub.options, task);
+      } catch (const Interrupted&) {
+        return;
       } catch (...) {
         std::lock_guard lock(failure_mutex);
         if (!failure) failure = std::current_exception();
+        stop = true;
+        kill_running_children();
+        return;
       }
       if (++sub.tasks_done == kTaskCount) progress.submission_done();
     }
@@ -92,7 +106,26 @@ void grade_all(std::vector<Submission>& subs, int jobs, Progress& progress) {
   std::vector<std::thread> threads;
   for (int t = 0; t < std::max(jobs, 1); ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
+  progress.end_line();
   if (failure) std::rethrow_exception(failure);
+}
+
+bool finished(const Submission& s) { return s.tasks_done == kTaskCount; }
+
+// An interrupted run's grades.json says so and lists the positions not
+// graded; its stderr note names how many.
+void note_interruption(nlohmann::json& doc, const std::vector<Submission>& subs, const fs::path& grades_file) {
+  nlohmann::json not_graded = nlohmann::json::array();
+  for (const auto& s : subs)
+    if (!finished(s)) not_graded.push_back(s.position);
+  const int signal = interrupt_signal();
+  doc["interrupted"] = true;
+  doc["signal"] = signal_name(signal);
+  doc["not_graded"] = not_graded;
+  std::cerr << fmt::format("sheen: grade: interrupted by {}: {} of {} submissions graded, {} not (their positions "
+                           "are listed in {}); grade those again\n",
+                           signal_name(signal), subs.size() - not_graded.size(), subs.size(), not_graded.size(),
+                           grades_file.string());
 }
 
 fs::path batch_root(const GradeOptions& base) { return base.out.empty() ? fs::path("out/grade") : fs::path(base.out); }
@@ -126,6 +159,7 @@ int run_grade_batch(const BatchOptions& o, std::ostream& out) {
   for (const auto& dir : o.dirs) require_submission_dir(dir);
   const std::vector<std::string> names = submission_names(o.dirs);
   const fs::path root = batch_root(o.base);
+  make_output_dir(root);  // an unwritable ROOT fails now, not after the grading
   std::vector<std::size_t> positions;  // round-robin: 0-based p with p mod n = i - 1
   for (std::size_t p = static_cast<std::size_t>(o.shard.index - 1); p < o.dirs.size();
        p += static_cast<std::size_t>(o.shard.count))
@@ -146,17 +180,23 @@ int run_grade_batch(const BatchOptions& o, std::ostream& out) {
   }
   Progress progress(o.progress, subs.size());
   grade_all(subs, o.jobs, progress);
+  const bool interrupted = !std::all_of(subs.begin(), subs.end(), finished);
   nlohmann::json entries = nlohmann::json::array();
+  ScoreFiles files;
   for (const auto& s : subs) {
-    write_grade_outputs(s.options, s.report);
+    if (!finished(s)) continue;
+    write_grade_outputs(s.options, s.report, files);
     entries.push_back({{"position", s.position}, {"dir", s.options.dir.string()},
                        {"name", names[s.position - 1]}, {"grade", grade_json(s.report)}});
     out << fmt::format("{:>6.1f}  {}\n", total_score(s.report), s.options.dir.string());
   }
-  write_grades(root, o.csv, "", grades_doc(o.shard, o.dirs.size(), entries));
-  out << fmt::format("graded {} of {} submissions (shard {}/{}); results in {}\n", subs.size(), o.dirs.size(),
+  nlohmann::json doc = grades_doc(o.shard, o.dirs.size(), entries);
+  if (interrupted) note_interruption(doc, subs, root / "grades.json");
+  write_grades(root, o.csv, "", doc, files);
+  files.keep();
+  out << fmt::format("graded {} of {} submissions (shard {}/{}); results in {}\n", entries.size(), o.dirs.size(),
                      o.shard.index, o.shard.count, (root / "grades.json").string());
-  return 0;
+  return interrupted ? 128 + interrupt_signal() : 0;
 }
 
 int run_grade_merge(const std::vector<fs::path>& shard_dirs, const std::string& out_dir, const std::string& csv,
@@ -169,6 +209,9 @@ int run_grade_merge(const std::vector<fs::path>& shard_dirs, const std::string& 
     nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
     if (!in || doc.is_discarded() || !doc.contains("total") || !doc.contains("submissions"))
       throw Error(ExitCode::input, file.string() + ": not a sheen grades.json");
+    if (doc.value("interrupted", false))
+      throw Error(ExitCode::input, file.string() + ": an interrupted run (\"not_graded\" lists the submissions "
+                                   "it did not grade): grade that shard again");
     if (total && *total != doc["total"].get<std::size_t>())
       throw Error(ExitCode::input, file.string() + ": total: shards of different runs");
     total = doc["total"].get<std::size_t>();
@@ -185,7 +228,9 @@ int run_grade_merge(const std::vector<fs::path>& shard_dirs, const std::string& 
   if (entries.size() != *total)
     throw Error(ExitCode::input, fmt::format("--merge: {} results for {} submissions", entries.size(), *total));
   const fs::path root = out_dir.empty() ? fs::path("out/grade") : fs::path(out_dir);
-  write_grades(root, csv, json_file, grades_doc({1, 1}, *total, entries));
+  ScoreFiles files;
+  write_grades(root, csv, json_file, grades_doc({1, 1}, *total, entries), files);
+  files.keep();
   out << fmt::format("merged {} submissions from {} shards into {}\n", entries.size(), shard_dirs.size(),
                      (csv.empty() ? root / "grades.csv" : fs::path(csv)).string());
   return 0;

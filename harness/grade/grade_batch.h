@@ -35,13 +35,17 @@ struct BatchOptions {
 std::vector<std::string> submission_names(const std::vector<std::filesystem::path>& dirs);
 
 // Grades the shard's submissions, writes OUT/NAME/grade.json + report.html
-// each, OUT/grades.json (the shard's results) and the CSV. Returns 0.
-// Error(input) for a missing or empty DIR, before anything is graded.
+// each, OUT/grades.json (the shard's results) and the CSV. Returns 0, or
+// 128 + the signal after an interrupt (grade/interrupt.h): then only the
+// submissions whose tasks all finished are written, and grades.json lists the
+// others. Error(input) for a missing or empty DIR, before anything is graded;
+// Error(output) if anything could not be saved, with none of the outputs left.
 int run_grade_batch(const BatchOptions& options, std::ostream& out);
 
 // Reads DIR/grades.json of every shard folder and writes the combined
 // OUT/grades.json (or json_file) and the CSV in the original order.
-// Error(input) if a position is missing or repeated, or the shards disagree.
+// Error(input) if a position is missing or repeated, the shards disagree, or
+// one was interrupted.
 int run_grade_merge(const std::vector<std::filesystem::path>& shard_dirs, const std::string& out_dir,
                     const std::string& csv, const std::string& json_file, std::ostream& out);
 

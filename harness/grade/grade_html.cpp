@@ -1,4 +1,3 @@
-#include "util/atomic_file.h"
 #include "grade/grade_html.h"
 
 #include <algorithm>
@@ -153,10 +152,6 @@ std::string grade_html(const GradeReport& report, const HtmlSources& src) {
   std::stable_partition(order.begin(), order.end(), [](const TaskGrade* t) { return t->status != TaskStatus::pass; });
   for (const TaskGrade* t : order) html += task_section(*t, src);
   return html + kTail;
-}
-
-void write_grade_html(const fs::path& file, const GradeReport& report, const HtmlSources& sources) {
-  write_text_file(file, grade_html(report, sources));
 }
 
 }  // namespace sheen

@@ -25,7 +25,4 @@ std::string html_escape(std::string_view text);
 
 std::string grade_html(const GradeReport& report, const HtmlSources& sources);
 
-// Atomic write; Error(output) naming the file on failure.
-void write_grade_html(const std::filesystem::path& file, const GradeReport& report, const HtmlSources& sources);
-
 }  // namespace sheen

@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -29,7 +28,10 @@ nlohmann::json grade_json(const GradeReport& report) {
           {"tasks", tasks},
           {"driver", driver},
           {"strict", report.strict},
-          {"limits", {{"timeout_s", report.timeout_s}, {"memory_bytes", report.memory_bytes}}}};
+          {"limits",
+           {{"timeout_s", report.timeout_s},
+            {"wall_timeout_s", report.wall_timeout_s},
+            {"memory_bytes", report.memory_bytes}}}};
 }
 
 std::string grade_table_header() { return "task  status         score  scenes  leniency      variant"; }
@@ -52,9 +54,7 @@ std::string grade_detail(const TaskGrade& t) {
   return t.blame ? t.reason + "; " + blame_text(t) : t.reason;
 }
 
-void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc) {
-  write_text_file(file, json_text(doc, 2) + "\n");
-}
+std::string grade_json_text(const nlohmann::json& doc) { return json_text(doc, 2) + "\n"; }
 
 
 }  // namespace sheen

@@ -16,7 +16,8 @@ struct GradeReport {
   std::string submission;  // the submission folder's name
   std::vector<TaskGrade> tasks;
   bool strict = false;
-  double timeout_s = 0.0;
+  double timeout_s = 0.0;       // CPU seconds per task child
+  double wall_timeout_s = 0.0;  // the wall-clock safety net
   std::uint64_t memory_bytes = 0;
 };
 
@@ -33,8 +34,8 @@ std::string grade_detail(const TaskGrade& task);
 // "blame torus.vert (with the reference torus.vert 4/4 scenes pass, ...)"; "" without blame.
 std::string blame_text(const TaskGrade& task);
 
-// Pretty JSON (invalid UTF-8 replaced) + newline through write_file_atomic;
-// Error(output) naming the file on failure.
-void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc);
+// Pretty JSON (invalid UTF-8 replaced) + newline: the text of every JSON file
+// sheen grade writes.
+std::string grade_json_text(const nlohmann::json& doc);
 
 }  // namespace sheen

@@ -1,12 +1,16 @@
 #include "grade/grade_run.h"
 
+#include <csignal>
+
 #include <fmt/format.h>
 
 #include "golden/output_dir.h"
 #include "grade/grade_html.h"
 #include "grade/grade_task.h"
 #include "grade/gradescope.h"
+#include "grade/interrupt.h"
 #include "grade/submission_files.h"
+#include "util/error.h"
 
 namespace sheen {
 namespace fs = std::filesystem;
@@ -32,10 +36,24 @@ std::vector<std::string> child_argv(const GradeOptions& o, int task, const fs::p
   return argv;
 }
 
+// The child could not write a file of the grader's (its pictures, the variant
+// cache): it exits with ExitCode::output, or dies of SIGXFSZ where a file-size
+// limit is not ignored. Never the student's doing: fatal, not a score.
+void throw_if_grader_failed(const GradeOptions& opt, int task, const ChildOutcome& o) {
+  if (o.exit_code != static_cast<int>(ExitCode::output) && o.signal != SIGXFSZ) return;
+  std::string why = o.signal == SIGXFSZ ? "file size limit exceeded (SIGXFSZ)" : last_line(o.err);
+  if (why.starts_with("sheen: ")) why.erase(0, 7);
+  throw Error(ExitCode::output, fmt::format("grade: {}: task {}: the grader could not save its results: {}",
+                                            opt.dir.string(), task, why));
+}
+
 // What the child left: its JSON result, or why there is none.
-TaskGrade task_from_outcome(int task, const ChildOutcome& o, double timeout_s) {
-  if (o.timed_out)
-    return failed_task(task, TaskStatus::timeout, fmt::format("no result within {} s: killed", timeout_s));
+TaskGrade task_from_outcome(int task, const ChildOutcome& o, const ChildLimits& limits) {
+  if (o.cpu_exceeded)
+    return failed_task(task, TaskStatus::timeout, fmt::format("more than {} s of CPU time: killed", limits.cpu_s));
+  if (o.wall_exceeded)
+    return failed_task(task, TaskStatus::timeout,
+                       fmt::format("no result within {} s of wall-clock time (the safety net): killed", limits.wall_s));
   if (o.signal != 0) {
     TaskGrade g = failed_task(task, TaskStatus::crash, "killed by " + signal_name(o.signal));
     g.log = o.err;
@@ -65,8 +83,10 @@ void fill_unrun_scenes(TaskGrade& grade, const std::vector<fs::path>& scenes) {
 // One task graded in a child process, isolated and limited like any other.
 TaskGrade grade_in_child(const GradeOptions& o, int task, const fs::path& vert, const fs::path& frag,
                          const std::vector<fs::path>& scenes, const fs::path& save_dir) {
-  return task_from_outcome(task, run_child(child_argv(o, task, vert, frag, scenes, save_dir), o.limits),
-                           o.limits.timeout_s);
+  const ChildOutcome outcome = run_child(child_argv(o, task, vert, frag, scenes, save_dir), o.limits);
+  if (outcome.interrupted) throw Interrupted(interrupt_signal());
+  throw_if_grader_failed(o, task, outcome);
+  return task_from_outcome(task, outcome, o.limits);
 }
 
 BlameRun blame_run(const TaskGrade& g) {
@@ -125,7 +145,8 @@ GradeReport new_grade_report(const GradeOptions& o) {
   GradeReport report;
   report.submission = fs::canonical(o.dir).filename().string();
   report.strict = o.strict;
-  report.timeout_s = o.limits.timeout_s;
+  report.timeout_s = o.limits.cpu_s;
+  report.wall_timeout_s = o.limits.wall_s;
   report.memory_bytes = o.limits.memory_bytes;
   return report;
 }
@@ -135,19 +156,20 @@ void clear_grade_images(const GradeOptions& o) {
   fs::remove_all(grade_images_folder(o), ec);
 }
 
-void write_grade_outputs(const GradeOptions& o, const GradeReport& report) {
+void write_grade_outputs(const GradeOptions& o, const GradeReport& report, ScoreFiles& files) {
   const nlohmann::json doc = grade_json(report);
   const fs::path folder = grade_output_folder(o);
   make_output_dir(folder);
-  write_grade_json(folder / "grade.json", doc);
-  if (!o.json_file.empty()) write_grade_json(o.json_file, doc);
-  if (!o.gradescope_file.empty()) write_grade_json(o.gradescope_file, gradescope_json(report));
+  files.write(folder / "grade.json", grade_json_text(doc));
+  if (!o.json_file.empty()) files.write(o.json_file, grade_json_text(doc));
+  if (!o.gradescope_file.empty()) files.write(o.gradescope_file, grade_json_text(gradescope_json(report)));
   const fs::path html = o.html_file.empty() ? folder / "report.html" : fs::path(o.html_file);
-  write_grade_html(html, report, {grade_images_folder(o), o.roots});
+  files.write(html, grade_html(report, {grade_images_folder(o), o.roots}));
 }
 
 int run_grade(const GradeOptions& o, std::ostream& out) {
   require_submission_dir(o.dir);
+  make_output_dir(grade_output_folder(o));  // an unwritable OUT fails now, not after the grading
   GradeReport report = new_grade_report(o);
   clear_grade_images(o);
   out << "grading " << o.dir.string() << (o.strict ? " (strict)" : "") << "\n" << grade_table_header() << "\n";
@@ -157,7 +179,9 @@ int run_grade(const GradeOptions& o, std::ostream& out) {
   }
   for (const auto& t : report.tasks)
     if (t.status != TaskStatus::pass) out << fmt::format("  task {}: {}\n", t.task, grade_detail(t));
-  write_grade_outputs(o, report);
+  ScoreFiles files;
+  write_grade_outputs(o, report, files);
+  files.keep();
   out << fmt::format("score {:.1f} / 100; results in {}\n", total_score(report),
                      (grade_output_folder(o) / "grade.json").string());
   return total_score(report) == 100.0 ? 0 : 1;

@@ -8,6 +8,7 @@
 #include "golden/golden_paths.h"
 #include "grade/child_process.h"
 #include "grade/grade_report.h"
+#include "grade/score_files.h"
 #include "util/source_dir.h"
 
 namespace sheen {
@@ -43,18 +44,22 @@ GradeReport new_grade_report(const GradeOptions& options);
 void clear_grade_images(const GradeOptions& options);
 // Task N: its files checked, then graded in a child process (which saves its
 // pictures under grade_images_folder); a partial or failing task is blamed
-// with two more children. Safe to call from several threads.
+// with two more children. Safe to call from several threads. Error(output)
+// when the child could not save its pictures (the grader's failure, never a
+// score).
 TaskGrade grade_submission_task(const GradeOptions& options, int task);
 // The blame rule: A = the student's fragment shader with the reference
 // torus.vert passes, B = the reference fragment shader with the student's
 // torus.vert passes.
 std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name);
 
-// OUT/grade.json, the HTML report, and --json / --gradescope when given.
-void write_grade_outputs(const GradeOptions& options, const GradeReport& report);
+// OUT/grade.json, the HTML report, and --json / --gradescope when given,
+// through `files` (all or none).
+void write_grade_outputs(const GradeOptions& options, const GradeReport& report, ScoreFiles& files);
 
 // Prints the table and writes the outputs above. Returns 0 if every task
-// passes, 1 otherwise. Error(input) for a missing or empty DIR.
+// passes, 1 otherwise. Error(input) for a missing or empty DIR; Error(output)
+// if anything could not be saved, with none of the outputs left.
 int run_grade(const GradeOptions& options, std::ostream& out);
 
 }  // namespace sheen

@@ -130,7 +130,9 @@ SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file, const std::o
     const Scene scene = load_scene(file);
     return grade_scene(ctx, file, scene, first ? *first : ctx.renderer.render(scene, ctx.shaders).image);
   } catch (const Error& e) {
-    if (e.code() == ExitCode::no_context) throw;
+    // No context, or a picture or cached variant that could not be saved:
+    // the grader's failure, never the scene's (docs/grading.md, "Isolation").
+    if (e.code() == ExitCode::no_context || e.code() == ExitCode::output) throw;
     s.reason = e.what();
   }
   return s;

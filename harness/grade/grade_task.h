@@ -38,7 +38,8 @@ std::filesystem::path saved_picture(const std::filesystem::path& save_dir, const
 std::vector<std::filesystem::path> grading_scenes(const GoldenRoots& roots, int task);
 
 // Never throws for what a shader does (compile/link errors, GL errors, NaN);
-// throws Error(no_context) if there is no GL context.
+// throws Error(no_context) if there is no GL context, Error(output) if a
+// picture (--save) or a cached variant golden could not be written.
 TaskGrade grade_task(const TaskInput& input);
 
 }  // namespace sheen

@@ -12,4 +12,6 @@ void keep_freed_heap_for_reuse() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
+void few_heap_arenas() { mallopt(M_ARENA_MAX, 2); }
+
 }  // namespace sheen

@@ -14,4 +14,11 @@ namespace sheen {
 // smaller ones come from the heap, whose top is trimmed only past 256 MiB.
 void keep_freed_heap_for_reuse();
 
+// mallopt(M_ARENA_MAX, 2), for `sheen grade-task`: glibc gives each new
+// thread an arena that reserves 64 MiB of address space (up to 8 per core),
+// so llvmpipe's threads alone reserved 950 MiB under a task's RLIMIT_AS
+// (measured, 16 threads); two arenas cost no measurable time there
+// (docs/grading.md, "Isolation and limits").
+void few_heap_arenas();
+
 }  // namespace sheen

@@ -125,9 +125,9 @@ TEST(GradeResult, BlameRuleNamesTheFileThatFailsWithTheReference) {
 
 // ---- the child process runner ----
 
-ChildOutcome sh(const std::string& script, double timeout_s = 10.0) {
+ChildOutcome sh(const std::string& script, double wall_s = 10.0) {
   ChildLimits limits;
-  limits.timeout_s = timeout_s;
+  limits.wall_s = wall_s;
   return run_child({"/bin/sh", "-c", script}, limits);
 }
 
@@ -136,7 +136,7 @@ TEST(GradeChild, CapturesOutputAndExitCode) {
   EXPECT_EQ(o.out, "out\n");
   EXPECT_EQ(o.err, "err\n");
   EXPECT_EQ(o.exit_code, 3);
-  EXPECT_FALSE(o.timed_out);
+  EXPECT_FALSE(o.wall_exceeded || o.cpu_exceeded);
 }
 
 TEST(GradeChild, NamesTheSignalThatKilledIt) {
@@ -148,15 +148,16 @@ TEST(GradeChild, NamesTheSignalThatKilledIt) {
 TEST(GradeChild, TimeoutKillsTheWholeProcessGroup) {
   // The grandchild holds the pipes open: only a group kill ends this early.
   const ChildOutcome o = sh("sleep 30 & sleep 30", 0.3);
-  EXPECT_TRUE(o.timed_out);
+  EXPECT_TRUE(o.wall_exceeded);
   EXPECT_LT(o.seconds, 10.0);
 }
 
-TEST(GradeChild, MemoryLimitApplies) {
+TEST(GradeChild, MemoryCpuAndCoreLimitsApply) {
   ChildLimits limits;
   limits.memory_bytes = 64ull << 20;
-  const ChildOutcome o = run_child({"/bin/sh", "-c", "ulimit -v"}, limits);
-  EXPECT_EQ(o.out, std::to_string(64 * 1024) + "\n");
+  limits.cpu_s = 2.5;  // RLIMIT_CPU counts whole seconds: 3
+  const ChildOutcome o = run_child({"/bin/sh", "-c", "ulimit -v; ulimit -t; ulimit -c"}, limits);
+  EXPECT_EQ(o.out, std::to_string(64 * 1024) + "\n3\n0\n");
 }
 
 // A fake `sheen grade-task` that misbehaves: the parent maps it to crash.

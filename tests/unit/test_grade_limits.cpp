@@ -1,0 +1,149 @@
+// `sheen grade`'s limits and its own failures: --timeout and --memory, the
+// CPU-time limit against the wall clock, interrupts killing the children,
+// and the grader's output failures leaving no score behind
+// (docs/grading.md, "Isolation and limits"; docs/reliability.md).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <functional>
+#include <sstream>
+#include <thread>
+
+#include "golden_test_util.h"
+#include "grade_test_util.h"
+#include "grade/child_process.h"
+#include "grade/grade_limits.h"
+#include "grade/grade_run.h"
+#include "grade/interrupt.h"
+#include "grade/score_files.h"
+#include "util/error.h"
+
+namespace sheen {
+namespace {
+using golden_test::write_file;
+using grade_test::tmp_dir;
+namespace fs = std::filesystem;
+
+ExitCode code_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.code();
+  }
+  return ExitCode::ok;
+}
+
+TEST(GradeLimits, TimeoutMustBeFinitePositiveAndBounded) {
+  EXPECT_EQ(parse_timeout("20"), 20.0);
+  EXPECT_EQ(parse_timeout("0.5"), 0.5);
+  EXPECT_EQ(parse_timeout("3600"), kMaxTimeoutSeconds);
+  for (const char* bad : {"nan", "inf", "1e10", "-1", "0", "3600.5", "", "abc", "5s"})
+    EXPECT_EQ(code_of([&] { parse_timeout(bad); }), ExitCode::usage) << bad;
+}
+
+TEST(GradeLimits, MemoryTakesBytesOrPowersOf1024) {
+  EXPECT_EQ(parse_memory("8G"), 8ull << 30);
+  EXPECT_EQ(parse_memory("1536M"), 1536ull << 20);
+  EXPECT_EQ(parse_memory("4096"), 4096u);
+  for (const char* bad : {"0", "1.5G", "-1", "8T", "", "G", "99999999999999999999"})
+    EXPECT_EQ(code_of([&] { parse_memory(bad); }), ExitCode::usage) << bad;
+}
+
+TEST(GradeLimits, TheBudgetIsSharedByTheJobsWithACeilingAndAFloor) {
+  EXPECT_EQ(task_memory_limit(12ull << 30, 1), kMaxTaskMemory);
+  EXPECT_EQ(task_memory_limit(12ull << 30, 8), 1536ull << 20);
+  EXPECT_EQ(code_of([] { task_memory_limit(12ull << 30, 64); }), ExitCode::usage);
+  EXPECT_EQ(code_of([] { task_memory_limit(task_memory_floor() - 1, 1); }), ExitCode::usage);
+  EXPECT_EQ(task_memory_limit(2 * task_memory_floor(), 2), task_memory_floor());
+  EXPECT_GE(task_memory_floor(), 544ull << 20);
+  EXPECT_GE(default_memory_budget(), 1ull << 20);
+  const ChildLimits limits = task_limits(3.0, 2ull << 30);
+  EXPECT_EQ(limits.cpu_s, 3.0);
+  EXPECT_EQ(limits.wall_s, kWallClockFactor * 3.0);
+}
+
+ChildOutcome sh(const std::string& script, double cpu_s, double wall_s) {
+  ChildLimits limits;
+  limits.cpu_s = cpu_s;
+  limits.wall_s = wall_s;
+  return run_child({"/bin/sh", "-c", script}, limits);
+}
+
+TEST(GradeChild, TheCpuLimitEndsABusyChild) {
+  const ChildOutcome o = sh("while :; do :; done", 1.0, 120.0);
+  EXPECT_TRUE(o.cpu_exceeded);
+  EXPECT_FALSE(o.wall_exceeded);
+  EXPECT_EQ(o.signal, 0);
+  EXPECT_GE(o.cpu_seconds, 0.9);
+}
+
+TEST(GradeChild, WaitingCostsNoCpuTime) {
+  // 1.5 s of wall clock against a 1 s CPU limit: not a timeout.
+  const ChildOutcome o = sh("sleep 1.5; echo done", 1.0, 60.0);
+  EXPECT_FALSE(o.cpu_exceeded || o.wall_exceeded);
+  EXPECT_EQ(o.out, "done\n");
+  EXPECT_GE(o.seconds, 1.5);
+}
+
+TEST(GradeChild, KillingTheRunningChildrenEndsThemAtOnce) {
+  std::atomic<bool> ended{false};
+  std::thread killer([&] {
+    while (!ended) {  // until the child is registered and killed
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      kill_running_children();
+    }
+  });
+  const ChildOutcome o = sh("sleep 30", 60.0, 60.0);
+  ended = true;
+  killer.join();
+  EXPECT_EQ(o.signal, SIGKILL);
+  EXPECT_LT(o.seconds, 20.0);
+}
+
+TEST(GradeFailure, ScoreFilesAreRemovedUnlessKept) {
+  const fs::path dir = tmp_dir("score_files");
+  {
+    ScoreFiles files;
+    files.write(dir / "a.json", "{}\n");
+    EXPECT_TRUE(fs::exists(dir / "a.json"));
+    EXPECT_EQ(code_of([&] { files.write(dir / "missing/b.json", "{}\n"); }), ExitCode::output);
+  }
+  EXPECT_FALSE(fs::exists(dir / "a.json"));
+  {
+    ScoreFiles files;
+    files.write(dir / "c.json", "{}\n");
+    files.keep();
+  }
+  EXPECT_TRUE(fs::exists(dir / "c.json"));
+}
+
+// A child that could not save its pictures exits 7: the grader's failure.
+TEST(GradeFailure, AChildThatCouldNotSaveFailsTheRunAndWritesNothing) {
+  const fs::path dir = tmp_dir("unsaved");
+  const fs::path fake = dir / "fake.sh";
+  write_file(fake, "#!/bin/sh\necho 'sheen: OUT/images/x.render.png: cannot write image: No space left' >&2\nexit 7\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  GradeOptions o;
+  o.dir = fs::path(SHEEN_SOURCE_DIR) / "glsl";
+  o.out = (dir / "out").string();
+  o.json_file = (dir / "result.json").string();
+  o.gradescope_file = (dir / "results.json").string();
+  o.self = fake;
+  std::ostringstream out;
+  try {
+    run_grade(o, out);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::output);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("task 0: the grader could not save its results: OUT/images/x.render.png"), std::string::npos)
+        << what;
+  }
+  for (const char* file : {"out/grade.json", "out/report.html", "result.json", "results.json"})
+    EXPECT_FALSE(fs::exists(dir / file)) << file;
+}
+
+}  // namespace
+}  // namespace sheen
