@@ -36,15 +36,21 @@ std::vector<std::string> child_argv(const GradeOptions& o, int task, const fs::p
   return argv;
 }
 
-// The child could not write a file of the grader's (its pictures, the variant
-// cache): it exits with ExitCode::output, or dies of SIGXFSZ where a file-size
-// limit is not ignored. Never the student's doing: fatal, not a score.
+// Exits only the grader's environment causes, never a shader: a file the
+// child could not write (its pictures, the variant cache: exit 7, or SIGXFSZ
+// where a file-size limit is not ignored), no GL context (exit 4: the context
+// exists before any student code runs), a child that could not start (exec
+// failed: exit 127, nothing on stdout). Fatal, never a score.
 void throw_if_grader_failed(const GradeOptions& opt, int task, const ChildOutcome& o) {
-  if (o.exit_code != static_cast<int>(ExitCode::output) && o.signal != SIGXFSZ) return;
   std::string why = o.signal == SIGXFSZ ? "file size limit exceeded (SIGXFSZ)" : last_line(o.err);
   if (why.starts_with("sheen: ")) why.erase(0, 7);
-  throw Error(ExitCode::output, fmt::format("grade: {}: task {}: the grader could not save its results: {}",
-                                            opt.dir.string(), task, why));
+  const std::string where = fmt::format("grade: {}: task {}: ", opt.dir.string(), task);
+  if (o.exit_code == static_cast<int>(ExitCode::output) || o.signal == SIGXFSZ)
+    throw Error(ExitCode::output, where + "the grader could not save its results: " + why);
+  if (o.exit_code == static_cast<int>(ExitCode::no_context))
+    throw Error(ExitCode::no_context, where + "the task child has no OpenGL context: " + why);
+  if (o.exit_code == 127 && o.out.empty())
+    throw Error(ExitCode::no_context, where + "could not start the task child " + opt.self.string());
 }
 
 // What the child left: its JSON result, or why there is none.

@@ -119,11 +119,14 @@ TEST(GradeFailure, ScoreFilesAreRemovedUnlessKept) {
   EXPECT_TRUE(fs::exists(dir / "c.json"));
 }
 
-// A child that could not save its pictures exits 7: the grader's failure.
-TEST(GradeFailure, AChildThatCouldNotSaveFailsTheRunAndWritesNothing) {
-  const fs::path dir = tmp_dir("unsaved");
+// `sheen grade` of the reference with a fake task child running `script`:
+// the error it must end with (code and a part of the message), and no file
+// claiming a score.
+void expect_grader_failure(const std::string& name, const std::string& script, ExitCode code,
+                           const std::string& message) {
+  const fs::path dir = tmp_dir(name);
   const fs::path fake = dir / "fake.sh";
-  write_file(fake, "#!/bin/sh\necho 'sheen: OUT/images/x.render.png: cannot write image: No space left' >&2\nexit 7\n");
+  write_file(fake, "#!/bin/sh\n" + script + "\n");
   fs::permissions(fake, fs::perms::owner_all);
   GradeOptions o;
   o.dir = fs::path(SHEEN_SOURCE_DIR) / "glsl";
@@ -136,13 +139,23 @@ TEST(GradeFailure, AChildThatCouldNotSaveFailsTheRunAndWritesNothing) {
     run_grade(o, out);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::output);
-    const std::string what = e.what();
-    EXPECT_NE(what.find("task 0: the grader could not save its results: OUT/images/x.render.png"), std::string::npos)
-        << what;
+    EXPECT_EQ(e.code(), code);
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
   }
   for (const char* file : {"out/grade.json", "out/report.html", "result.json", "results.json"})
     EXPECT_FALSE(fs::exists(dir / file)) << file;
+}
+
+// Exits only the grader's environment causes end the run, never a score.
+TEST(GradeFailure, AChildThatCouldNotSaveFailsTheRunAndWritesNothing) {
+  expect_grader_failure("unsaved", "echo 'sheen: OUT/images/x.render.png: cannot write image: No space left' >&2; exit 7",
+                        ExitCode::output, "task 0: the grader could not save its results: OUT/images/x.render.png");
+}
+
+TEST(GradeFailure, AChildWithoutAContextOrThatCannotStartFailsTheRun) {
+  expect_grader_failure("no_context", "echo 'sheen: no OpenGL context: eglInitialize' >&2; exit 4", ExitCode::no_context,
+                        "task 0: the task child has no OpenGL context: no OpenGL context: eglInitialize");
+  expect_grader_failure("no_exec", "exit 127", ExitCode::no_context, "task 0: could not start the task child");
 }
 
 }  // namespace
