@@ -55,7 +55,8 @@ std::uint64_t default_memory_budget() {
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page = sysconf(_SC_PAGESIZE);
   if (pages <= 0 || page <= 0) return kMaxTaskMemory;  // unknown: one child's worth
-  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+  const std::uint64_t half = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+  return std::max(half, task_memory_floor());  // one task at a time always fits
 }
 
 std::uint64_t task_memory_floor() {

@@ -30,7 +30,8 @@ double parse_timeout(const std::string& text);
 // of 1024); Error(usage) otherwise.
 std::uint64_t parse_memory(const std::string& text);
 
-// Half of the physical memory (sysconf): what a run may take by default.
+// Half of the physical memory (sysconf), at least task_memory_floor(): what
+// a run may take by default.
 std::uint64_t default_memory_budget();
 
 // min(kMaxTaskMemory, budget / jobs); Error(usage) if that is below

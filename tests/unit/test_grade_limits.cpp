@@ -58,7 +58,7 @@ TEST(GradeLimits, TheBudgetIsSharedByTheJobsWithACeilingAndAFloor) {
   EXPECT_EQ(code_of([] { task_memory_limit(task_memory_floor() - 1, 1); }), ExitCode::usage);
   EXPECT_EQ(task_memory_limit(2 * task_memory_floor(), 2), task_memory_floor());
   EXPECT_GE(task_memory_floor(), 544ull << 20);
-  EXPECT_GE(default_memory_budget(), 1ull << 20);
+  EXPECT_GE(default_memory_budget(), task_memory_floor());  // one task alone always fits
   const ChildLimits limits = task_limits(3.0, 2ull << 30);
   EXPECT_EQ(limits.cpu_s, 3.0);
   EXPECT_EQ(limits.wall_s, kWallClockFactor * 3.0);
