@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -27,7 +29,23 @@ std::uint64_t suffix_scale(const std::string& suffix) {
   return 0;
 }
 
+// The first number in `file`, if it holds one ("max" and missing files do not).
+std::optional<std::uint64_t> number_in(const char* file) {
+  std::ifstream in(file);
+  std::uint64_t value = 0;
+  if (in >> value) return value;
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::uint64_t cgroup_memory_limit() {
+  // A container sees the host's memory through sysconf; its own limit is its
+  // cgroup's (v2 memory.max, v1 memory.limit_in_bytes; Linux cgroup docs).
+  for (const char* file : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"})
+    if (const auto limit = number_in(file)) return *limit;
+  return std::numeric_limits<std::uint64_t>::max();
+}
 
 double parse_timeout(const std::string& text) {
   const std::string expected = fmt::format("expected seconds of CPU time, 0 < S <= {}", kMaxTimeoutSeconds);
@@ -55,7 +73,8 @@ std::uint64_t default_memory_budget() {
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page = sysconf(_SC_PAGESIZE);
   if (pages <= 0 || page <= 0) return kMaxTaskMemory;  // unknown: one child's worth
-  const std::uint64_t half = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+  const std::uint64_t physical = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page);
+  const std::uint64_t half = std::min(physical, cgroup_memory_limit()) / 2;
   return std::max(half, task_memory_floor());  // one task at a time always fits
 }
 

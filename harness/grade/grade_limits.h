@@ -30,8 +30,12 @@ double parse_timeout(const std::string& text);
 // of 1024); Error(usage) otherwise.
 std::uint64_t parse_memory(const std::string& text);
 
-// Half of the physical memory (sysconf), at least task_memory_floor(): what
-// a run may take by default.
+// The memory limit of this process's cgroup (v2 or v1 at /sys/fs/cgroup), or
+// the largest number if there is none.
+std::uint64_t cgroup_memory_limit();
+
+// Half of the physical memory (sysconf) or of the cgroup's limit if that is
+// smaller, at least task_memory_floor(): what a run may take by default.
 std::uint64_t default_memory_budget();
 
 // min(kMaxTaskMemory, budget / jobs); Error(usage) if that is below

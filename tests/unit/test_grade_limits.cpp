@@ -3,6 +3,7 @@
 // and the grader's output failures leaving no score behind
 // (docs/grading.md, "Isolation and limits"; docs/reliability.md).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -59,6 +60,9 @@ TEST(GradeLimits, TheBudgetIsSharedByTheJobsWithACeilingAndAFloor) {
   EXPECT_EQ(task_memory_limit(2 * task_memory_floor(), 2), task_memory_floor());
   EXPECT_GE(task_memory_floor(), 544ull << 20);
   EXPECT_GE(default_memory_budget(), task_memory_floor());  // one task alone always fits
+  const std::uint64_t physical =
+      static_cast<std::uint64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  EXPECT_LE(default_memory_budget(), std::max(std::min(physical, cgroup_memory_limit()) / 2, task_memory_floor()));
   const ChildLimits limits = task_limits(3.0, 2ull << 30);
   EXPECT_EQ(limits.cpu_s, 3.0);
   EXPECT_EQ(limits.wall_s, kWallClockFactor * 3.0);
