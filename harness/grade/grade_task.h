@@ -43,7 +43,8 @@ bool is_saved_picture_name(const std::string& file_name);
 std::vector<std::filesystem::path> grading_scenes(const GoldenRoots& roots, int task);
 
 // Never throws for what a shader does (compile/link errors, GL errors, NaN);
-// throws Error(no_context) if there is no GL context.
+// throws Error(no_context) if there is no GL context, Error(output) if a
+// picture (--save) or a cached variant golden could not be written.
 TaskGrade grade_task(const TaskInput& input);
 
 }  // namespace sheen
