@@ -11,6 +11,7 @@
 #include "grade/grade_batch.h"
 #include "grade/grade_run.h"
 #include "grade/grade_task.h"
+#include "grade/rubric.h"
 #include "util/error.h"
 
 namespace sheen::cli {
@@ -45,13 +46,16 @@ struct GradeCommand {
   std::string csv;
   std::string shard;
   int jobs = 1;
+  std::filesystem::path rubric = default_rubric_file();
 };
 
 int run_grade_command(const GradeCommand& c) {
   if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
   if (c.dirs.empty()) throw sheen::Error(ExitCode::usage, "grade: give a submission folder (or --merge DIR...)");
+  GradeOptions base = c.o;
+  base.rubric = load_rubric(c.rubric);
   if (c.dirs.size() == 1 && c.csv.empty() && c.shard.empty()) {
-    GradeOptions o = c.o;
+    GradeOptions o = base;
     o.dir = c.dirs.front();
     return run_grade(o, std::cout);
   }
@@ -61,7 +65,7 @@ int run_grade_command(const GradeCommand& c) {
     if (!value->empty()) throw sheen::Error(ExitCode::usage, std::string(flag) + ": only with one submission (no --csv, --shard)");
   BatchOptions b;
   b.dirs = c.dirs;
-  b.base = c.o;
+  b.base = base;
   b.csv = c.csv;
   b.jobs = c.jobs;
   if (!c.shard.empty()) b.shard = parse_shard(c.shard);
@@ -93,6 +97,7 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder (grading scenes under grading/)")
       ->capture_default_str();
   cmd->add_option("--gpu", o->gpu, "EGL platform: surfaceless, device or device:N")->capture_default_str();
+  cmd->add_option("--rubric", c->rubric, "The rubric: what each outcome of a task costs (JSON)")->capture_default_str();
   cmd->add_option("--variant-cache", o->variant_cache,
                   "Folder of cached variant goldens (default OUT/variant-cache; many: ROOT/variant-cache)");
   cmd->callback([c, &exit_code] { exit_code = run_grade_command(*c); });

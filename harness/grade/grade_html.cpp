@@ -12,6 +12,7 @@
 #include "grade/grade_task.h"
 #include "grade/png_data_uri.h"
 #include "grade/submission_files.h"
+#include "grade/task_score.h"
 #include "image/image_io.h"
 #include "scene/scene_file.h"
 #include "util/error.h"
@@ -95,12 +96,14 @@ std::string scene_pictures(const HtmlSources& src, int task, const std::string& 
 
 std::string scene_table(const TaskGrade& t) {
   std::string html = "<table><tr><th>scene</th><th>verdict</th><th>max error</th><th>failing px</th>"
-                     "<th>non-finite px</th><th>variant</th><th>reason</th></tr>\n";
+                     "<th>non-finite px</th><th>variant</th><th>deviation</th><th>reason</th></tr>\n";
   for (const auto& s : t.scenes)
     html += fmt::format(
-        "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
         scene_passes(s) ? "pass" : "fail", html_escape(s.scene), s.verdict, s.max_error, s.failing, s.nonfinite,
-        html_escape(s.variant), html_escape(s.reason));
+        html_escape(s.variant), s.deviation ? html_escape(deviation_text(*s.deviation)) : "",
+        html_escape(s.reason));
   return html + "</table>\n";
 }
 
@@ -113,6 +116,7 @@ std::string task_section(const TaskGrade& t, const HtmlSources& src) {
       html_escape(t.leniency), html_escape(t.variant));
   if (!t.reason.empty()) html += "<p>" + html_escape(t.reason) + "</p>\n";
   if (t.blame) html += "<p>" + html_escape(blame_text(t)) + "</p>\n";
+  if (t.deduction) html += "<p>" + html_escape(deduction_text(t)) + "</p>\n";
   if (!t.log.empty()) html += "<p>compiler log:</p><pre>" + html_escape(t.log) + "</pre>\n";
   html += scene_table(t);
   bool any = false;
@@ -148,6 +152,8 @@ std::string grade_html(const GradeReport& report, const HtmlSources& src) {
   std::string html = fmt::format(fmt::runtime(kHead), "sheen grade: " + name);
   html += fmt::format("<h1>{}: {:.1f} / 100</h1>\n<p>{}tasks that did not pass come first.</p>\n", name,
                       total_score(report), report.strict ? "strict (no leniency); " : "");
+  html += "<p>Score rule: " + html_escape(report.score_rule) + "</p>\n";
+  for (const auto& f : submission_faults(report)) html += "<p>" + html_escape(fault_text(f, report)) + "</p>\n";
   std::vector<const TaskGrade*> order;
   for (const auto& t : report.tasks) order.push_back(&t);
   std::stable_partition(order.begin(), order.end(), [](const TaskGrade* t) { return t->status != TaskStatus::pass; });

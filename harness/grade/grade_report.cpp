@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "grade/submission_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -13,6 +14,36 @@ double total_score(const GradeReport& report) {
   double total = 0.0;
   for (const auto& t : report.tasks) total += t.score;
   return total;
+}
+
+std::vector<SubmissionFault> submission_faults(const GradeReport& report) {
+  SubmissionFault vert{kVertexFileName, "", {}, 0.0};
+  for (const auto& t : report.tasks) {
+    if (!t.deduction || t.deduction->fault != kVertexFileName) continue;
+    vert.tasks.push_back(t.task);
+    vert.points += t.deduction->points;
+    if (vert.severity != "major") vert.severity = t.deduction->severity;
+  }
+  if (vert.tasks.empty()) return {};
+  return {vert};
+}
+
+std::string fault_text(const SubmissionFault& f, const GradeReport& report) {
+  std::string tasks;
+  for (const int task : f.tasks) {
+    const TaskGrade& t = report.tasks[static_cast<std::size_t>(task)];
+    tasks += fmt::format("{}{} ({} off)", tasks.empty() ? "" : ", ", task, t.deduction->points);
+  }
+  return fmt::format("{} fault in {}: tasks {}, {} points in all; with the reference {} their fragment shaders pass",
+                     f.severity, f.file, tasks, f.points, f.file);
+}
+
+nlohmann::json faults_json(const GradeReport& report) {
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& f : submission_faults(report))
+    faults.push_back({{"file", f.file}, {"severity", f.severity}, {"tasks", f.tasks}, {"points", f.points},
+                      {"reason", fault_text(f, report)}});
+  return faults;
 }
 
 nlohmann::json grade_json(const GradeReport& report) {
@@ -26,6 +57,8 @@ nlohmann::json grade_json(const GradeReport& report) {
   }
   return {{"submission", report.submission},
           {"score", total_score(report)},
+          {"score_rule", report.score_rule},
+          {"faults", faults_json(report)},
           {"tasks", tasks},
           {"driver", driver},
           {"strict", report.strict},
@@ -47,9 +80,17 @@ std::string blame_text(const TaskGrade& t) {
                      b.with_reference_frag.passing, b.with_reference_frag.scenes);
 }
 
+std::string deduction_text(const TaskGrade& t) {
+  if (!t.deduction) return "";
+  return fmt::format("deduction {} ({}): {}", t.deduction->points, t.deduction->severity, t.deduction->reason);
+}
+
 std::string grade_detail(const TaskGrade& t) {
   if (t.status == TaskStatus::pass) return "";
-  return t.blame ? t.reason + "; " + blame_text(t) : t.reason;
+  std::string text = t.reason;
+  for (const std::string& part : {blame_text(t), deduction_text(t)})
+    if (!part.empty()) text += "; " + part;
+  return text;
 }
 
 void write_grade_json(const std::filesystem::path& file, const nlohmann::json& doc) {

@@ -20,10 +20,35 @@ constexpr std::array<std::pair<TaskStatus, const char*>, 8> kStatusNames{{
     {TaskStatus::crash, "crash"},
 }};
 
+nlohmann::json deviation_json(const SceneDeviation& d) {
+  nlohmann::json j = {{"object_pixels", d.object_pixels}, {"failing_pixels", d.failing_pixels},
+                      {"failing_fraction", d.failing_fraction()}, {"mean_error", d.mean_error},
+                      {"max_error", d.max_error}, {"structure", nullptr}};
+  if (d.structure) j["structure"] = *d.structure;
+  return j;
+}
+
+SceneDeviation deviation_from_json(const nlohmann::json& j) {
+  SceneDeviation d{j.at("object_pixels").get<std::int64_t>(), j.at("failing_pixels").get<std::int64_t>(),
+                   j.at("mean_error").get<double>(), j.at("max_error").get<double>(), std::nullopt};
+  if (j.at("structure").is_number()) d.structure = j.at("structure").get<double>();
+  return d;
+}
+
+nlohmann::json deduction_json(const Deduction& d) {
+  return {{"points", d.points}, {"severity", d.severity}, {"fault", d.fault}, {"reason", d.reason}};
+}
+
+Deduction deduction_from_json(const nlohmann::json& j) {
+  return {j.at("points").get<double>(), j.at("severity").get<std::string>(), j.at("fault").get<std::string>(),
+          j.at("reason").get<std::string>()};
+}
+
 nlohmann::json scene_json(const SceneGrade& s) {
   nlohmann::json j = {{"scene", s.scene}, {"verdict", s.verdict}, {"max_error", s.max_error},
                       {"failing", s.failing}, {"nonfinite", s.nonfinite}, {"variant", s.variant}};
   if (!s.reason.empty()) j["reason"] = s.reason;
+  if (s.deviation) j["deviation"] = deviation_json(*s.deviation);
   return j;
 }
 
@@ -36,6 +61,7 @@ SceneGrade scene_from_json(const nlohmann::json& j) {
   s.nonfinite = j.value("nonfinite", 0LL);
   s.reason = j.value("reason", std::string());
   s.variant = j.value("variant", std::string("none"));
+  if (j.contains("deviation")) s.deviation = deviation_from_json(j.at("deviation"));
   return s;
 }
 
@@ -96,10 +122,9 @@ std::size_t scenes_passing(const TaskGrade& grade) {
   return passing;
 }
 
-void score_from_scenes(TaskGrade& grade) {
+void status_from_scenes(TaskGrade& grade) {
   const std::size_t passing = scenes_passing(grade);
   const std::size_t total = grade.scenes.size();
-  grade.score = total == 0 ? 0.0 : 10.0 * static_cast<double>(passing) / static_cast<double>(total);
   if (total > 0 && passing == total) grade.status = TaskStatus::pass;
   else if (passing == 0) grade.status = TaskStatus::fail;
   else grade.status = TaskStatus::partial;
@@ -125,6 +150,7 @@ nlohmann::json task_json(const TaskGrade& g) {
                       {"line", nullptr},          {"driver", g.driver}};
   if (g.line) j["line"] = *g.line;
   if (g.blame) j["blame"] = blame_json(*g.blame);
+  if (g.deduction) j["deduction"] = deduction_json(*g.deduction);
   return j;
 }
 
@@ -143,6 +169,7 @@ TaskGrade task_from_json(const nlohmann::json& j) {
     if (j.at("line").is_number_integer()) g.line = j.at("line").get<int>();
     g.driver = j.at("driver");
     if (j.contains("blame")) g.blame = blame_from_json(j.at("blame"));
+    if (j.contains("deduction")) g.deduction = deduction_from_json(j.at("deduction"));
     return g;
   } catch (const nlohmann::json::exception& e) {
     throw Error(ExitCode::input, std::string("grade-task result: ") + e.what());

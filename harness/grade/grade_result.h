@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grade/scene_deviation.h"
+
 namespace sheen {
 
 enum class TaskStatus { pass, partial, fail, compile_error, link_error, missing_file, timeout, crash };
@@ -29,6 +31,9 @@ struct SceneGrade {
   // "reference" when the committed golden passed, a variant's name, or
   // "none" when nothing passed.
   std::string variant = "none";
+  // A FAIL that no accepted variant explains: how its picture deviates from
+  // the committed golden (docs/grading.md, "Severity"); unset otherwise.
+  std::optional<SceneDeviation> deviation;
 };
 
 // One of blame's two extra gradings (docs/grading.md, "Blame").
@@ -46,6 +51,15 @@ struct TaskBlame {
   BlameRun with_reference_frag;  // B: the reference fragment shader, the student's torus.vert
 };
 
+// What a task that did not pass lost, and why (docs/grading.md, "Score
+// rule"): set by the parent from the rubric.
+struct Deduction {
+  double points = 0.0;     // off the task's 10
+  std::string severity;    // "minor", "major", "wrong"
+  std::string fault;       // "torus.vert" for blame's vertex-shader fault, else ""
+  std::string reason;      // one line, in a TA's words
+};
+
 struct TaskGrade {
   int task = 0;
   TaskStatus status = TaskStatus::fail;
@@ -61,14 +75,16 @@ struct TaskGrade {
   std::optional<int> line;         // the first line the log names, if any
   nlohmann::json driver;           // GL_VENDOR etc. of the child, null if unknown
   std::optional<TaskBlame> blame;  // set by the parent for partial and fail only
+  std::optional<Deduction> deduction;  // set by the parent for a task that did not pass
 };
 
 bool scene_passes(const SceneGrade& scene);  // PASS or WARN
 std::size_t scenes_passing(const TaskGrade& grade);
 
-// Sets score, status and variant from the scenes: 10 x passing / scenes; pass
-// if all, fail if none, partial otherwise. Only for tasks whose shaders ran.
-void score_from_scenes(TaskGrade& grade);
+// Sets status and variant from the scenes: pass if all pass, fail if none,
+// partial otherwise. Only for tasks whose shaders ran. The score is the
+// parent's (grade/task_score.h: it needs blame and the rubric).
+void status_from_scenes(TaskGrade& grade);
 
 // A task that never rendered (missing file, compile error, timeout, crash).
 TaskGrade failed_task(int task, TaskStatus status, std::string reason);

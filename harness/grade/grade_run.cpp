@@ -7,6 +7,7 @@
 #include "grade/grade_task.h"
 #include "grade/gradescope.h"
 #include "grade/submission_files.h"
+#include "grade/task_score.h"
 
 namespace sheen {
 namespace fs = std::filesystem;
@@ -107,6 +108,7 @@ TaskGrade grade_submission_task(const GradeOptions& o, int task) {
       grade.blame = blame_task(o, task, vert, frag, frag_name, scenes);
   }
   fill_unrun_scenes(grade, scenes);
+  score_task(grade, o.rubric);
   return grade;
 }
 
@@ -124,6 +126,7 @@ fs::path variant_cache_folder(const GradeOptions& o) {
 GradeReport new_grade_report(const GradeOptions& o) {
   GradeReport report;
   report.submission = fs::canonical(o.dir).filename().string();
+  report.score_rule = score_rule_text(o.rubric);
   report.strict = o.strict;
   report.timeout_s = o.limits.timeout_s;
   report.memory_bytes = o.limits.memory_bytes;
@@ -157,6 +160,8 @@ int run_grade(const GradeOptions& o, std::ostream& out) {
   }
   for (const auto& t : report.tasks)
     if (t.status != TaskStatus::pass) out << fmt::format("  task {}: {}\n", t.task, grade_detail(t));
+  for (const auto& f : submission_faults(report)) out << "  " << fault_text(f, report) << "\n";
+  out << "score rule: " << report.score_rule << "\n";
   write_grade_outputs(o, report);
   out << fmt::format("score {:.1f} / 100; results in {}\n", total_score(report),
                      (grade_output_folder(o) / "grade.json").string());

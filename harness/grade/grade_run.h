@@ -8,6 +8,7 @@
 #include "golden/golden_paths.h"
 #include "grade/child_process.h"
 #include "grade/grade_report.h"
+#include "grade/rubric.h"
 #include "util/source_dir.h"
 
 namespace sheen {
@@ -28,6 +29,7 @@ struct GradeOptions {
   std::filesystem::path self = "/proc/self/exe";  // the sheen binary the children run
   // The reference shaders blame grades against (docs/grading.md, "Blame").
   std::filesystem::path reference = std::filesystem::path(kSourceDir) / "glsl";
+  Rubric rubric;  // --rubric, loaded by the command (default rubric/cs354.json)
 };
 
 // OUT: --out, or out/grade/<dir name>.
@@ -43,7 +45,8 @@ GradeReport new_grade_report(const GradeOptions& options);
 void clear_grade_images(const GradeOptions& options);
 // Task N: its files checked, then graded in a child process (which saves its
 // pictures under grade_images_folder); a partial or failing task is blamed
-// with two more children. Safe to call from several threads.
+// with two more children, then scored under the rubric (grade/task_score.h).
+// Safe to call from several threads.
 TaskGrade grade_submission_task(const GradeOptions& options, int task);
 // The blame rule: A = the student's fragment shader with the reference
 // torus.vert passes, B = the reference fragment shader with the student's

@@ -14,6 +14,7 @@
 #include "golden/golden_store.h"
 #include "image/image_io.h"
 #include "grade/leniency.h"
+#include "grade/object_mask.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
 
@@ -118,6 +119,10 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.verdict = verdict_name(Verdict::fail);
     s.variant = "none";
     s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
+  } else if (!scene_passes(s) && s.variant == "none") {
+    // No accepted variant explains it: its severity is how it looks.
+    s.deviation = measure_deviation(*golden.image, render, object_mask(ctx.renderer, scene), scene.tolerances,
+                                    envelope);
   }
   save_pictures(ctx, s, *j.golden, render, scene, j.envelope);
   return s;
@@ -159,12 +164,11 @@ void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grad
     grade.scenes.push_back(grade_scene_file(ctx, file, first));
     first.reset();
   }
-  score_from_scenes(grade);
+  status_from_scenes(grade);
   const auto nan_scenes = std::count_if(grade.scenes.begin(), grade.scenes.end(),
                                         [](const SceneGrade& s) { return s.nonfinite > 0; });
   if (nan_scenes > 0) {
     grade.status = TaskStatus::fail;
-    grade.score = 0.0;
     grade.reason = fmt::format("NaN output in {} of {} scenes", nan_scenes, grade.scenes.size());
   } else if (grade.status != TaskStatus::pass) {
     grade.reason = fmt::format("{} of {} scenes fail", grade.scenes.size() - scenes_passing(grade),

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "grade/submission_files.h"
+#include "grade/task_score.h"
 
 namespace sheen {
 
@@ -11,10 +12,12 @@ std::string gradescope_output(const TaskGrade& t) {
       fmt::format("status: {}\nleniency: {}\nvariant: {}\n", task_status_name(t.status), t.leniency, t.variant);
   if (!t.reason.empty()) text += "reason: " + t.reason + "\n";
   if (t.blame) text += blame_text(t) + "\n";
+  if (t.deduction) text += deduction_text(t) + "\n";
   for (const auto& s : t.scenes) {
     if (scene_passes(s)) continue;
     text += fmt::format("failing scene {}: max_error {:.4f}, {} pixels failing, {} non-finite", s.scene,
                         s.max_error, s.failing, s.nonfinite);
+    if (s.deviation) text += "; " + deviation_text(*s.deviation);
     text += s.reason.empty() ? "\n" : "; " + s.reason + "\n";
   }
   if (!t.log.empty()) text += "compile log:\n" + t.log + (t.log.ends_with('\n') ? "" : "\n");
@@ -30,7 +33,11 @@ nlohmann::json gradescope_json(const GradeReport& report) {
                      {"max_score", 10.0},
                      {"output", gradescope_output(t)}});
   }
-  return {{"score", total_score(report)}, {"tests", tests}};
+  // Gradescope shows the top-level output above the tests: the rule, and
+  // each fault named once for the submission.
+  std::string output = "score rule: " + report.score_rule + "\n";
+  for (const auto& f : submission_faults(report)) output += fault_text(f, report) + "\n";
+  return {{"score", total_score(report)}, {"output", output}, {"tests", tests}};
 }
 
 }  // namespace sheen

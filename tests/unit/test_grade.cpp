@@ -244,15 +244,20 @@ TEST(GradeSubmission, SwappedRadiiFailEverythingAndBlameTorusVert) {
   const char* F = "fail";
   const char* V = "torus.vert";
   const Graded& g = graded("swapped_radii");
-  expect_grades(g, {F, F, F, F, F, F, F, F, F, F}, 0.0, {V, V, V, V, V, V, V, V, V, V});
+  // Tasks 1-9: the torus.vert fault's major deduction (5), not 0; task 0
+  // (torus.vert's own task) a major fault of its picture (6 off).
+  expect_grades(g, {F, F, F, F, F, F, F, F, F, F}, 49.0, {V, V, V, V, V, V, V, V, V, V});
   for (int t = 0; t < kTaskCount; ++t) expect_blame_counts(g, t, 4, 0);
+  EXPECT_EQ(g.doc["faults"][0]["tasks"].size(), 9u) << g.doc["faults"];
   EXPECT_NE(g.output.find("task 3: 4 of 4 scenes fail; blame torus.vert"), std::string::npos) << g.output;
 }
 
 TEST(GradeSubmission, MissingAmbientFailsTask2AndBlamesItsShader) {
   const Graded& g = graded("no_ambient");
-  expect_grades(g, {P, P, "fail", P, P, P, P, P, P, P}, 90.0, {nullptr, nullptr, "02_diffuse.frag"});
+  // A term missing: the major deduction (6 off).
+  expect_grades(g, {P, P, "fail", P, P, P, P, P, P, P}, 94.0, {nullptr, nullptr, "02_diffuse.frag"});
   expect_blame_counts(g, 2, 0, 4);
+  EXPECT_EQ(task_of(g, 2)["deduction"]["severity"], "major");
 }
 
 TEST(GradeSubmission, MissingFileScoresZeroForItsTaskOnly) {

@@ -23,7 +23,7 @@ const Graded& bug(const std::string& name) { return graded(name, kArgs); }
 // Reflection (7, 8) is linear in the eye vector: unchanged.
 TEST(GradeBugs, PerVertexNormalisationOnlyFailsTheCoarseScenes) {
   const Graded& g = bug("per_vertex_normalisation_only");
-  expect_grades(g, {P, P, H, H, H, H, H, P, P, H}, 85.0,
+  expect_grades(g, {P, P, H, H, H, H, H, P, P, H}, 88.0,  // minor in 2-6, 9: 2 off each
                 {nullptr, nullptr, "both", "03_bump_diffuse.frag", "04_specular.frag", "05_diffspec.frag",
                  "06_bump_lit.frag", nullptr, nullptr, "09_combo.frag"});
   expect_blame_counts(g, 2, 0, 3);
@@ -36,7 +36,7 @@ TEST(GradeBugs, PerVertexNormalisationOnlyFailsTheCoarseScenes) {
 // shininess of the light-behind scenes.
 TEST(GradeBugs, SpecularBehindTheSurfaceFailsTheLightBehindScenes) {
   const Graded& g = bug("specular_behind_surface");
-  expect_grades(g, {P, P, P, P, H, H, H, P, P, H}, 90.0,
+  expect_grades(g, {P, P, P, P, H, H, H, P, P, H}, 92.0,  // minor in 4, 5, 6, 9
                 {nullptr, nullptr, nullptr, nullptr, "04_specular.frag", "05_diffspec.frag", "06_bump_lit.frag",
                  nullptr, nullptr, "09_combo.frag"});
   for (int t : {4, 5, 6, 9}) expect_blame_counts(g, t, 3, 4);
@@ -48,7 +48,8 @@ TEST(GradeBugs, SpecularBehindTheSurfaceFailsTheLightBehindScenes) {
 // near-flat scenes pass).
 TEST(GradeBugs, InwardNormalsFailEveryLitTask) {
   const Graded& g = bug("inward_normals");
-  expect_grades(g, {P, P, F, F, F, F, F, P, H, F}, 35.0, {nullptr, nullptr, V, V, V, V, V, nullptr, V, V});
+  // torus.vert's fault: major (5 off) in 2-6 and 9, minor (2 off) in 8.
+  expect_grades(g, {P, P, F, F, F, F, F, P, H, F}, 68.0, {nullptr, nullptr, V, V, V, V, V, nullptr, V, V});
   for (int t : {2, 3, 4, 5, 6, 9}) expect_blame_counts(g, t, 4, 0);
   expect_blame_counts(g, 8, 4, 2);
 }
@@ -57,7 +58,8 @@ TEST(GradeBugs, InwardNormalsFailEveryLitTask) {
 // Scenes whose texture is uniform (solid green, bump scale 0) still pass.
 TEST(GradeBugs, DecalTiledOnceFailsTheTexturedTasks) {
   const Graded& g = bug("decal_1x1");
-  expect_grades(g, {P, H, P, H, P, P, F, P, H, H}, 67.5, {nullptr, V, nullptr, V, nullptr, nullptr, V, nullptr, V, V});
+  // torus.vert's fault: major (5 off) in 1 and 6, minor (2 off) in 3, 8, 9.
+  expect_grades(g, {P, H, P, H, P, P, F, P, H, H}, 84.0, {nullptr, V, nullptr, V, nullptr, nullptr, V, nullptr, V, V});
   expect_blame_counts(g, 1, 4, 1);
   for (int t : {3, 8, 9}) expect_blame_counts(g, t, 4, 2);
   expect_blame_counts(g, 6, 4, 0);
@@ -67,7 +69,8 @@ TEST(GradeBugs, DecalTiledOnceFailsTheTexturedTasks) {
 // reflection task) show it.
 TEST(GradeBugs, MissingObjectToWorldFailsTheSpunReflections) {
   const Graded& g = bug("no_object_to_world");
-  expect_grades(g, {P, P, P, P, P, P, P, H, H, H}, 92.5,
+  // The spun scene's reflection is wrong, the others pass: major (6 off).
+  expect_grades(g, {P, P, P, P, P, P, P, H, H, H}, 82.0,
                 {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "07_reflection.frag",
                  "08_bump_reflection.frag", "09_combo.frag"});
   for (int t : {7, 8, 9}) expect_blame_counts(g, t, 3, 4);
@@ -78,7 +81,8 @@ TEST(GradeBugs, MissingObjectToWorldFailsTheSpunReflections) {
 // scene halves the diffuse term and only WARNs (a pass).
 TEST(GradeBugs, UnnormalisedLightFailsTheDiffuseTasks) {
   const Graded& g = bug("unnormalised_light");
-  expect_grades(g, {P, P, F, F, P, F, F, P, P, H}, 52.5,
+  // Major (6 off) in 2, 3, 5, 6, 9: the shading follows the expected one, too bright.
+  expect_grades(g, {P, P, F, F, P, F, F, P, P, H}, 70.0,
                 {nullptr, nullptr, "02_diffuse.frag", "03_bump_diffuse.frag", nullptr, "05_diffspec.frag",
                  "06_bump_lit.frag", nullptr, nullptr, "09_combo.frag"});
   for (int t : {2, 3, 5, 6}) expect_blame_counts(g, t, 0, 4);
@@ -89,6 +93,7 @@ TEST(GradeBugs, UnnormalisedLightFailsTheDiffuseTasks) {
 // behind the eye.
 TEST(GradeBugs, ReflectionWithTheWrongSignFailsTheReflectionTasks) {
   const Graded& g = bug("reflection_wrong_sign");
+  // Wrong in every scene of 7, 8, 9 (the reflection anti-correlates): 0.
   expect_grades(g, {P, P, P, P, P, P, P, F, F, F}, 70.0,
                 {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "07_reflection.frag",
                  "08_bump_reflection.frag", "09_combo.frag"});

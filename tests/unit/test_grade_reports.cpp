@@ -97,7 +97,8 @@ TEST(GradeReports, CsvRowsInOrderAndTheSameWhateverJobs) {
   EXPECT_TRUE(fs::is_directory(work() / "jobs2/variant-cache/03_bump_diffuse_brick_light_behind"));
   EXPECT_TRUE(rows[2].starts_with(dirs()[1] + ",10.00,10.00,0.00,0.00,0.00,")) << rows[2];
   EXPECT_NE(rows[2].find(",pass,missing-file,compile-error,fail,"), std::string::npos) << rows[2];
-  EXPECT_TRUE(rows[3].starts_with(dirs()[2] + ",10.00,")) << rows[3];
+  // Without ambient task 2 loses the major deduction: 4 of 10.
+  EXPECT_TRUE(rows[3].starts_with(dirs()[2] + ",14.00,")) << rows[3];
   // The two folders named "sub" get distinct, deterministic result folders.
   EXPECT_TRUE(fs::exists(work() / "jobs2/sub/grade.json"));
   EXPECT_TRUE(fs::exists(work() / "jobs2/sub-2/grade.json"));
@@ -145,6 +146,10 @@ TEST(GradeReports, GradescopeJsonHasEveryTaskAndTheTotal) {
   const std::string out3 = doc["tests"][3]["output"];
   EXPECT_NE(out3.find("failing scene 03_"), std::string::npos) << out3;
   EXPECT_NE(out3.find("pixels failing"), std::string::npos) << out3;
+  // The starter's red 03: wrong in every scene, and the output says why.
+  EXPECT_NE(out3.find("deduction 10 (wrong): wrong in every scene"), std::string::npos) << out3;
+  EXPECT_NE(out3.find("% of the torus off"), std::string::npos) << out3;
+  EXPECT_EQ(doc["output"].get<std::string>().rfind("score rule: each task 10 points", 0), 0u) << doc["output"];
   EXPECT_NE(std::string(doc["tests"][0]["output"]).find("leniency: none\nvariant: reference\n"), std::string::npos);
 }
 
@@ -184,6 +189,8 @@ TEST(GradeReports, HtmlReportOpensInHeadlessChromium) {
   EXPECT_LT(html.find("Task 2: 02_diffuse.frag"), html.find("Task 0: 00_red.frag"));  // failures first
   EXPECT_NE(html.find("<pre>"), std::string::npos);  // the compile log
   EXPECT_NE(html.find("<p>leniency: none; variant: reference</p>"), std::string::npos);
+  EXPECT_NE(html.find("<p>Score rule: each task 10 points"), std::string::npos);
+  EXPECT_NE(html.find("<p>deduction 10 (wrong): "), std::string::npos);
   const std::string dom = chromium(work() / "browser_dom", "--virtual-time-budget=10000 --dump-dom", report);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-images=\"(\\d+)/(\\d+)\""))) << dom.substr(0, 400);
