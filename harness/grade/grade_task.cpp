@@ -84,6 +84,19 @@ void save_pictures(TaskContext& ctx, const SceneGrade& s, const ImageF& golden, 
               error_mask_image(golden, render, scene.tolerances, 3, 0, envelope));
 }
 
+// No accepted variant explains a failing scene: its severity is how it
+// looks. If the mask cannot be drawn the scene keeps its verdict, without a
+// measure (the score rule then counts it wrong) and with the reason.
+void measure_severity(TaskContext& ctx, const Scene& scene, const ImageF& golden, const ImageF& render,
+                      const ImageF* envelope, SceneGrade& s) {
+  try {
+    s.deviation = measure_deviation(golden, render, object_mask(ctx.renderer, scene), scene.tolerances, envelope);
+  } catch (const Error& e) {
+    if (e.code() == ExitCode::no_context) throw;
+    s.reason = std::string("severity not measured: ") + e.what();
+  }
+}
+
 // PNG scenes render to RGBA8 as `sheen check` does; the float render is
 // only for counting NaN/Inf, which an 8-bit target cannot show.
 SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene, const ImageF& render) {
@@ -120,9 +133,7 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.variant = "none";
     s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
   } else if (!scene_passes(s) && s.variant == "none") {
-    // No accepted variant explains it: its severity is how it looks.
-    s.deviation = measure_deviation(*golden.image, render, object_mask(ctx.renderer, scene), scene.tolerances,
-                                    envelope);
+    measure_severity(ctx, scene, *golden.image, render, envelope, s);
   }
   save_pictures(ctx, s, *j.golden, render, scene, j.envelope);
   return s;

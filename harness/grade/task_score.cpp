@@ -67,8 +67,9 @@ Deduction torus_vert_deduction(const Rubric& rubric, const SceneGrade& worst) {
   const Severity severity = std::min(scene_severity(worst, rubric), Severity::major);
   const double points = rubric.torus_vert.of(severity);
   return {points, severity_name(severity), kVertexFileName,
-          fmt::format("{} fault in {}, {} off (with the reference torus.vert every scene passes): {}",
-                      severity_name(severity), kVertexFileName, points, worst_scene_text(worst))};
+          // The fault itself is named once, for the submission (grade_report.h).
+          fmt::format("{} here, {} off, of the submission's {} fault: {}", severity_name(severity), points,
+                      kVertexFileName, worst_scene_text(worst))};
 }
 
 }  // namespace

@@ -85,7 +85,10 @@ TEST(GradeRubric, ATorusVertFaultIsChargedOnceAndNeverZeroesATask) {
   ASSERT_EQ(g.doc["faults"].size(), 1u) << g.doc["faults"];
   EXPECT_EQ(g.doc["faults"][0]["file"], "torus.vert");
   EXPECT_EQ(g.doc["faults"][0]["tasks"], nlohmann::json({2, 3, 4, 5, 6, 7, 8, 9}));
-  EXPECT_EQ(count_of(g.output, "fault in torus.vert:"), 1u) << g.output;
+  // Named once (the score rule's own wording aside); each task refers to it.
+  EXPECT_EQ(count_of(g.output, "major fault in torus.vert") + count_of(g.output, "minor fault in torus.vert"), 1u)
+      << g.output;
+  EXPECT_EQ(count_of(g.output, "of the submission's torus.vert fault"), 8u) << g.output;
 }
 
 // "force the specular coefficient to zero if the diffuse contribution is
