@@ -14,6 +14,7 @@
 #include "grade/grade_run.h"
 #include "grade/grade_task.h"
 #include "grade/interrupt.h"
+#include "grade/rubric.h"
 #include "util/error.h"
 #include "util/malloc_policy.h"
 
@@ -59,6 +60,7 @@ struct GradeCommand {
   int jobs = 1;
   std::string timeout = "20";
   std::string memory;  // "" = default_memory_budget()
+  std::filesystem::path rubric = default_rubric_file();
 };
 
 // --timeout and --memory checked, and the budget shared by `jobs` children.
@@ -71,8 +73,10 @@ ChildLimits grade_limits(const GradeCommand& c, int jobs) {
 int run_grade_command(const GradeCommand& c) {
   if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
   if (c.dirs.empty()) throw sheen::Error(ExitCode::usage, "grade: give a submission folder (or --merge DIR...)");
+  GradeOptions base = c.o;
+  base.rubric = load_rubric(c.rubric);
   if (c.dirs.size() == 1 && c.csv.empty() && c.shard.empty()) {
-    GradeOptions o = c.o;
+    GradeOptions o = base;
     o.dir = c.dirs.front();
     o.limits = grade_limits(c, 1);  // one task at a time
     return run_grade(o, std::cout);
@@ -83,7 +87,7 @@ int run_grade_command(const GradeCommand& c) {
     if (!value->empty()) throw sheen::Error(ExitCode::usage, std::string(flag) + ": only with one submission (no --csv, --shard)");
   BatchOptions b;
   b.dirs = c.dirs;
-  b.base = c.o;
+  b.base = base;
   b.base.limits = grade_limits(c, c.jobs);
   b.csv = c.csv;
   b.jobs = c.jobs;
@@ -132,6 +136,7 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder (grading scenes under grading/)")
       ->capture_default_str();
   cmd->add_option("--gpu", o->gpu, "EGL platform: surfaceless, device or device:N")->capture_default_str();
+  cmd->add_option("--rubric", c->rubric, "The rubric: what each outcome of a task costs (JSON)")->capture_default_str();
   cmd->add_option("--variant-cache", o->variant_cache,
                   "Folder of cached variant goldens (default OUT/variant-cache; many: ROOT/variant-cache)");
   cmd->callback([c, &exit_code] {

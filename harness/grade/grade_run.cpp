@@ -12,6 +12,7 @@
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
 #include "util/error.h"
+#include "grade/task_score.h"
 
 namespace sheen {
 namespace fs = std::filesystem;
@@ -134,6 +135,7 @@ TaskGrade grade_submission_task(const GradeOptions& o, int task) {
       grade.blame = blame_task(o, task, vert, frag, frag_name, scenes);
   }
   fill_unrun_scenes(grade, scenes);
+  score_task(grade, o.rubric);
   return grade;
 }
 
@@ -151,6 +153,7 @@ fs::path variant_cache_folder(const GradeOptions& o) {
 GradeReport new_grade_report(const GradeOptions& o) {
   GradeReport report;
   report.submission = fs::canonical(o.dir).filename().string();
+  report.score_rule = score_rule_text(o.rubric);
   report.strict = o.strict;
   report.timeout_s = o.limits.cpu_s;
   report.wall_timeout_s = o.limits.wall_s;
@@ -188,6 +191,8 @@ int run_grade(const GradeOptions& o, std::ostream& out) {
   }
   for (const auto& t : report.tasks)
     if (t.status != TaskStatus::pass) out << fmt::format("  task {}: {}\n", t.task, grade_detail(t));
+  for (const auto& f : submission_faults(report)) out << "  " << fault_text(f, report) << "\n";
+  out << "score rule: " << report.score_rule << "\n";
   ScoreFiles files;
   write_grade_outputs(o, report, files);
   files.keep();

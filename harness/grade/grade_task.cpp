@@ -14,6 +14,7 @@
 #include "golden/golden_store.h"
 #include "image/image_io.h"
 #include "grade/leniency.h"
+#include "grade/object_mask.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
 #include "util/atomic_file.h"
@@ -87,6 +88,19 @@ void save_pictures(TaskContext& ctx, const SceneGrade& s, const ImageF& golden, 
               error_mask_image(golden, render, scene.tolerances, 3, 0, envelope));
 }
 
+// No accepted variant explains a failing scene: its severity is how it
+// looks. If the mask cannot be drawn the scene keeps its verdict, without a
+// measure (the score rule then counts it wrong) and with the reason.
+void measure_severity(TaskContext& ctx, const Scene& scene, const ImageF& golden, const ImageF& render,
+                      const ImageF* envelope, SceneGrade& s) {
+  try {
+    s.deviation = measure_deviation(golden, render, object_mask(ctx.renderer, scene), scene.tolerances, envelope);
+  } catch (const Error& e) {
+    if (e.code() == ExitCode::no_context) throw;
+    s.reason = std::string("severity not measured: ") + e.what();
+  }
+}
+
 // PNG scenes render to RGBA8 as `sheen check` does; the float render is
 // only for counting NaN/Inf, which an 8-bit target cannot show.
 SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene, const ImageF& render) {
@@ -122,6 +136,8 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.verdict = verdict_name(Verdict::fail);
     s.variant = "none";
     s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
+  } else if (!scene_passes(s) && s.variant == "none") {
+    measure_severity(ctx, scene, *golden.image, render, envelope, s);
   }
   save_pictures(ctx, s, *j.golden, render, scene, j.envelope);
   return s;
@@ -165,12 +181,11 @@ void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grad
     grade.scenes.push_back(grade_scene_file(ctx, file, first));
     first.reset();
   }
-  score_from_scenes(grade);
+  status_from_scenes(grade);
   const auto nan_scenes = std::count_if(grade.scenes.begin(), grade.scenes.end(),
                                         [](const SceneGrade& s) { return s.nonfinite > 0; });
   if (nan_scenes > 0) {
     grade.status = TaskStatus::fail;
-    grade.score = 0.0;
     grade.reason = fmt::format("NaN output in {} of {} scenes", nan_scenes, grade.scenes.size());
   } else if (grade.status != TaskStatus::pass) {
     grade.reason = fmt::format("{} of {} scenes fail", grade.scenes.size() - scenes_passing(grade),
