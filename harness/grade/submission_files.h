@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <string>
 
+#include "util/input_limits.h"
 #include "grade/grade_result.h"
 
 namespace sheen {
 
 inline constexpr int kTaskCount = 10;
-inline constexpr std::uintmax_t kMaxShaderBytes = 1u << 20;  // 1 MiB
 
 inline constexpr const char* kVertexFileName = "torus.vert";
 // Task N's fragment shader: "00_red.frag" ... "09_combo.frag".

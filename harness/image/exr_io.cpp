@@ -1,10 +1,13 @@
 // OpenEXR through the C++ scan-line API (Imf::InputFile / Imf::OutputFile).
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <exception>
+#include <mutex>
 #include <string>
 #include <vector>
 
+#include <IexBaseExc.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -14,6 +17,7 @@
 
 #include "image/image_io.h"
 #include "image/image_io_detail.h"
+#include "util/input_limits.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -37,6 +41,42 @@ class MemoryStream : public Imf::OStream {
   image_detail::Bytes& out_;
   uint64_t pos_ = 0;
 };
+
+// An Imf::IStream over a file's bytes read by read_image_file, so that the
+// file is read once, within its size cap, and never by OpenEXR's ifstream.
+class MemoryInStream : public Imf::IStream {
+ public:
+  // `name` is the file's, for OpenEXR's messages.
+  MemoryInStream(const char* name, const std::string& bytes) : Imf::IStream(name), bytes_(bytes) {}
+  // As Imf::IStream asks: throw if fewer than n bytes are left, return false
+  // once the last byte is read.
+  bool read(char c[], int n) override {
+    if (n < 0 || static_cast<uint64_t>(n) > bytes_.size() - pos_) throw Iex::InputExc("early end of file");
+    std::memcpy(c, bytes_.data() + pos_, static_cast<size_t>(n));
+    pos_ += static_cast<uint64_t>(n);
+    return pos_ < bytes_.size();
+  }
+  uint64_t tellg() override { return pos_; }
+  void seekg(uint64_t pos) override { pos_ = std::min<uint64_t>(pos, bytes_.size()); }
+
+ private:
+  const std::string& bytes_;
+  uint64_t pos_ = 0;
+};
+
+// OpenEXR checks these when it reads a header, before it allocates the line
+// offset table or any line buffer (ImfHeader.h, setMaxImageSize): a guard
+// against absurd headers (2^31 a side). At 4 x kMaxImageSide it leaves the
+// usual too-large file to require_image_size, whose message names sheen's
+// limits, and allocates at most a few MB before that check.
+void limit_openexr_sizes() {
+  constexpr int kOpenExrSideGuard = 4 * kMaxImageSide;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    Imf::Header::setMaxImageSize(kOpenExrSideGuard, kOpenExrSideGuard);
+    Imf::Header::setMaxTileSize(kOpenExrSideGuard, kOpenExrSideGuard);
+  });
+}
 
 // Channel names by channel count: 1 = Y, 2 = Y A, 3 = R G B, 4 = R G B A.
 std::vector<std::string> channel_names(int channels) {
@@ -76,8 +116,10 @@ Imf::FrameBuffer interleaved_slices(const std::vector<std::string>& names, const
   return frame;
 }
 
-ImageF read_exr_file(const std::filesystem::path& file) {
-  Imf::InputFile in(file.c_str());
+ImageF read_exr_file(const std::filesystem::path& file, const std::string& bytes) {
+  limit_openexr_sizes();
+  MemoryInStream stream(file.c_str(), bytes);
+  Imf::InputFile in(stream);
   const Imf::Header& header = in.header();
   const std::vector<std::string> names = pick_channels(header.channels());
   if (names.empty()) image_detail::throw_read_error(file, "no R, G, B or Y channels");
@@ -89,6 +131,8 @@ ImageF read_exr_file(const std::filesystem::path& file) {
   }
   // The image is the data window (the pixels the file holds).
   const Imath::Box2i window = header.dataWindow();
+  image_detail::require_image_size(file, std::int64_t{window.max.x} - window.min.x + 1,
+                                   std::int64_t{window.max.y} - window.min.y + 1);
   ImageF image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1,
                static_cast<int>(names.size()));
   in.setFrameBuffer(interleaved_slices(names, image, window));
@@ -101,9 +145,9 @@ ImageF read_exr_file(const std::filesystem::path& file) {
 namespace image_detail {
 
 ImageF read_exr(const std::filesystem::path& file) {
-  require_regular_file(file);
+  const std::string bytes = read_image_file(file);
   try {
-    return read_exr_file(file);
+    return read_exr_file(file, bytes);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {

@@ -12,7 +12,9 @@
 #include <string>
 
 #include "image/image_io_detail.h"
+#include "util/input_limits.h"
 #include "util/atomic_file.h"
+#include "util/bounded_file.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -44,11 +46,13 @@ void write_bytes_atomic(const std::filesystem::path& file, const Bytes& bytes) {
   });
 }
 
-void require_regular_file(const std::filesystem::path& file) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (!std::filesystem::exists(status)) throw_read_error(file, "no such file");
-  if (!std::filesystem::is_regular_file(status)) throw_read_error(file, "not a regular file");
+std::string read_image_file(const std::filesystem::path& file) {
+  return read_bounded_file(file, kMaxImageFileBytes, "image");
+}
+
+void require_image_size(const std::filesystem::path& file, std::int64_t width, std::int64_t height) {
+  const std::string problem = image_size_problem(width, height);
+  if (!problem.empty()) throw_read_error(file, problem);
 }
 
 }  // namespace image_detail

@@ -1,6 +1,7 @@
 #pragma once
 // Private to the image module: the pieces image_io.cpp, png_tga_io.cpp and
 // exr_io.cpp share. Not for use outside harness/image/.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,9 +28,14 @@ using Bytes = std::vector<unsigned char>;
 // fclose's result and OpenEXR's ofstream drops errors of its final flush.
 void write_bytes_atomic(const std::filesystem::path& file, const Bytes& bytes);
 
-// Checks that a file exists and is a regular file before a reader opens it,
-// so that the message says "no such file" rather than a library's wording.
-void require_regular_file(const std::filesystem::path& file);
+// The bytes of an image file: a regular file of at most kMaxImageFileBytes
+// (util/input_limits.h), read once, so that a FIFO or a device is refused before a
+// decoder sees it and the header checked is the one decoded.
+std::string read_image_file(const std::filesystem::path& file);
+
+// Throws a read error naming the limit if a header's width x height is
+// outside util/input_limits.h; called before any pixel is allocated.
+void require_image_size(const std::filesystem::path& file, std::int64_t width, std::int64_t height);
 
 // Checks 1..4 channels, a positive size and a pixel count that matches, so
 // that a writer never reads past the buffer.

@@ -1,7 +1,9 @@
 // PNG, JPEG and TGA through stb_image / stb_image_write (their
 // implementations live in Debian's libstb.so; never define STB_*_IMPLEMENTATION).
+#include <climits>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <stb_image.h>
@@ -9,11 +11,19 @@
 
 #include "image/image_io.h"
 #include "image/image_io_detail.h"
+#include "util/input_limits.h"
 
 namespace sheen {
 namespace {
 
 using image_detail::Bytes;
+
+// stb sets a reason on every failure; the fallback guards a std::string
+// made from a null pointer should one be missed.
+const char* stb_reason() {
+  const char* reason = stbi_failure_reason();
+  return reason != nullptr ? reason : "not a PNG, JPEG or TGA file";
+}
 
 struct StbFree {
   void operator()(unsigned char* p) const { stbi_image_free(p); }
@@ -42,16 +52,22 @@ Image8 read_image8(const std::filesystem::path& file, int channels) {
   if (channels < 0 || channels > 4) {
     image_detail::throw_read_error(file, "asked for " + std::to_string(channels) + " channels");
   }
-  image_detail::require_regular_file(file);
+  const std::string bytes = image_detail::read_image_file(file);
+  const auto* data_in = reinterpret_cast<const stbi_uc*>(bytes.data());
+  static_assert(kMaxImageFileBytes <= INT_MAX, "stb takes an int length");
+  const int size = static_cast<int>(bytes.size());
   int w = 0;
   int h = 0;
   int file_channels = 0;
+  // The header alone first: the size is checked before stb allocates pixels.
+  if (stbi_info_from_memory(data_in, size, &w, &h, &file_channels) == 0)
+    image_detail::throw_read_error(file, stb_reason());
+  image_detail::require_image_size(file, w, h);
   // stb_image returns the picture's top row first for every format, TGA of
   // either origin included, as long as flip-on-load stays off (its default).
   std::unique_ptr<unsigned char, StbFree> data(
-      stbi_load(file.c_str(), &w, &h, &file_channels, channels));
-  if (!data) image_detail::throw_read_error(file, stbi_failure_reason());
-  if (w <= 0 || h <= 0) image_detail::throw_read_error(file, "zero size");
+      stbi_load_from_memory(data_in, size, &w, &h, &file_channels, channels));
+  if (!data) image_detail::throw_read_error(file, stb_reason());
   Image8 image(w, h, channels == 0 ? file_channels : channels);
   std::memcpy(image.pixels.data(), data.get(), image.pixels.size());
   return image;

@@ -1,20 +1,19 @@
 #include "scene/scene_file.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <span>
-#include <sstream>
 #include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "util/input_limits.h"
 #include "scene/materials.h"
+#include "util/bounded_file.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -28,13 +27,20 @@ constexpr std::string_view kLightColorNames[] = {"White", "Yellow white", "Brigh
                                                  "Green", "Blue", "Yellow"};
 
 constexpr double kOrthonormalTolerance = 1e-6;
-constexpr int kMaxImageSize = 16384;
+
+// Text from the file, as a message quotes it: at most 40 bytes, cut at a
+// UTF-8 character boundary, so that a huge key or value never floods stderr.
+std::string shorten(std::string_view text, std::size_t limit = 40) {
+  if (text.size() <= limit) return std::string(text);
+  std::size_t cut = limit - 3;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "...";
+}
 
 // A value for messages: scalars with their text (shortened), containers by type.
 std::string describe(const json& value) {
   if (value.is_object() || value.is_array() || value.is_null()) return value.type_name();
-  std::string text = value.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  const std::string text = shorten(value.dump());
   const char* type = value.is_number_integer() ? "integer" : value.type_name();
   return fmt::format("{} {}", type, text);
 }
@@ -112,10 +118,12 @@ class Field {
     if (!value().is_boolean()) fail_type("true or false");
     return value().get<bool>();
   }
-  std::string text() const {
+  // A non-empty string of at most max_bytes.
+  std::string text(std::size_t max_bytes = kMaxSceneTextBytes) const {
     if (!value().is_string()) fail_type("a string");
-    std::string s = value().get<std::string>();
+    const std::string& s = value().get_ref<const std::string&>();
     if (s.empty()) fail("must not be empty");
+    if (s.size() > max_bytes) fail(fmt::format("{} bytes; the limit is {}", s.size(), max_bytes));
     return s;
   }
   glm::dvec3 vec3() const {
@@ -126,7 +134,7 @@ class Field {
 
  private:
   std::string child_path(std::string_view key) const {
-    return path_.empty() ? std::string(key) : fmt::format("{}.{}", path_, key);
+    return path_.empty() ? shorten(key) : fmt::format("{}.{}", path_, shorten(key));
   }
   [[noreturn]] void throw_at(const std::string& path, std::string_view what) const {
     if (path.empty()) throw Error(ExitCode::input, fmt::format("{}: {}", *file_, what));
@@ -172,11 +180,22 @@ void read_shaders(const Field& f, Scene& s) {
   if (auto v = f.get("fragment")) s.fragment_shader = v->text();
 }
 
+// util/input_limits.h: checked here, before any renderer allocates a framebuffer.
+void check_image_limits(const Field& f, const Scene& s) {
+  const std::string problem = image_size_problem(s.width, s.height);
+  if (!problem.empty()) f.fail(problem);
+  const std::int64_t samples = std::int64_t{s.width} * s.height * s.msaa_samples;
+  if (samples > kMaxImageSamples)
+    f.fail_at("msaa_samples", fmt::format("{} x {} pixels x {} samples: more than the limit of {} samples", s.width,
+                                          s.height, s.msaa_samples, kMaxImageSamples));
+}
+
 void read_image(const Field& f, Scene& s) {
   f.expect_keys({"width", "height", "format", "msaa_samples"});
-  if (auto v = f.get("width")) s.width = v->integer(1, kMaxImageSize);
-  if (auto v = f.get("height")) s.height = v->integer(1, kMaxImageSize);
+  if (auto v = f.get("width")) s.width = v->integer(1, kMaxImageSide);
+  if (auto v = f.get("height")) s.height = v->integer(1, kMaxImageSide);
   if (auto v = f.get("msaa_samples")) s.msaa_samples = v->integer(1, 64);
+  check_image_limits(f, s);
   if (auto v = f.get("format")) {
     const std::string format = v->text();
     if (format == "png")
@@ -184,7 +203,7 @@ void read_image(const Field& f, Scene& s) {
     else if (format == "exr")
       s.format = OutputFormat::exr;
     else
-      v->fail(fmt::format("unknown format '{}'; expected png or exr", format));
+      v->fail(fmt::format("unknown format '{}'; expected png or exr", shorten(format)));
   }
 }
 
@@ -287,7 +306,7 @@ void read_light_color(const Field& f, Light& light) {
   if (!f.value().is_string()) f.fail_type("a light colour name or [r,g,b]");
   const std::string name = f.text();
   const std::optional<glm::dvec3> color = find_light_color(name);
-  if (!color) f.fail(fmt::format("unknown light colour '{}'; valid: {}", name, join(kLightColorNames)));
+  if (!color) f.fail(fmt::format("unknown light colour '{}'; valid: {}", shorten(name), join(kLightColorNames)));
   light.color = *color;
   light.color_name = canonical_light_name(*color);
 }
@@ -307,7 +326,7 @@ Material read_material_name(const Field& f) {
   f.fail(
       fmt::format("unknown material '{}'; valid: Matte white, Emerald, Gold, Chrome, Red plastic, "
                   "Green rubber ({} in all, docs/scenes.md)",
-                  name, all_materials().size()));
+                  shorten(name), all_materials().size()));
 }
 
 Material read_material(const Field& f) {
@@ -346,7 +365,7 @@ void read_tolerances(const Field& f, Tolerances& t) {
   f.expect_keys({"threshold", "position_deviation", "allowed_failing_percent", "hard_cap", "warn_threshold",
                  "warn_failing_percent"});
   if (auto v = f.get("threshold")) t.threshold = v->non_negative();
-  if (auto v = f.get("position_deviation")) t.position_deviation_px = v->integer(0, kMaxImageSize);
+  if (auto v = f.get("position_deviation")) t.position_deviation_px = v->integer(0, kMaxImageSide);
   if (auto v = f.get("allowed_failing_percent")) t.allowed_failing_percent = v->non_negative();
   if (auto v = f.get("hard_cap")) t.hard_cap = v->non_negative();
   if (auto v = f.get("warn_threshold")) t.warn_threshold = v->non_negative();
@@ -367,25 +386,13 @@ void read_sections(const Field& root, Scene& s) {
   if (auto v = root.get("tolerance")) read_tolerances(*v, s.tolerances);
 }
 
-std::string read_text(const std::filesystem::path& file) {
-  const std::string label = label_of(file);
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw Error(ExitCode::input, fmt::format("{}: cannot read the scene: is a directory", label));
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw Error(ExitCode::input, fmt::format("{}: cannot read the scene: {}", label, std::strerror(errno)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(ExitCode::input, fmt::format("{}: cannot read the scene: read error", label));
-  return text.str();
-}
-
+// nlohmann's parse errors quote the token last read, which may be most of
+// the file: the message keeps its first 200 bytes.
 json parse_document(const std::string& text, const std::string& label) {
   try {
     return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
   } catch (const json::exception& e) {
-    throw Error(ExitCode::input, fmt::format("{}: invalid JSON: {}", label, e.what()));
+    throw Error(ExitCode::input, fmt::format("{}: invalid JSON: {}", label, shorten(e.what(), 200)));
   }
 }
 
@@ -442,14 +449,14 @@ Scene scene_from_json(const json& document, const std::filesystem::path& file) {
   Scene s;
   s.file = file;
   s.name = file.empty() ? "default" : file.stem().string();
-  if (auto v = root.get("name")) s.name = v->text();
+  if (auto v = root.get("name")) s.name = v->text(kMaxSceneNameBytes);
   read_sections(root, s);
   return s;
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<SceneOverride>& overrides) {
   const std::string label = label_of(file);
-  json document = parse_document(read_text(file), label);
+  json document = parse_document(read_bounded_file(file, kMaxSceneFileBytes, "the scene"), label);
   apply_overrides(document, overrides, label);
   return scene_from_json(document, file);
 }

@@ -4,9 +4,12 @@
 
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -27,6 +30,7 @@
 
 #include "image/image_io.h"
 #include "util/error.h"
+#include "util/input_limits.h"
 #include "test_paths.h"
 
 namespace sheen {
@@ -336,6 +340,117 @@ TEST(ImageIo, MissingEmptyAndGarbageFilesAreInputErrors) {
   }
   expect_error([&] { read_image8(dir); }, ExitCode::input, dir);
   expect_error([&] { read_image(dir / "x.tif"); }, ExitCode::input, dir / "x.tif");
+}
+
+TEST(ImageLimits, SizeProblemsNameTheLimit) {
+  EXPECT_EQ(image_size_problem(kMaxImageSide, kMaxImagePixels / kMaxImageSide), "");
+  EXPECT_EQ(image_size_problem(1, 1), "");
+  EXPECT_EQ(image_size_problem(8193, 1), "8193 x 1 pixels: wider than the limit of 8192");
+  EXPECT_EQ(image_size_problem(1, 8193), "1 x 8193 pixels: taller than the limit of 8192");
+  EXPECT_EQ(image_size_problem(8192, 4097), "8192 x 4097 pixels: more than the limit of 33554432 pixels");
+  EXPECT_EQ(image_size_problem(0, 5), "0 x 5 pixels: empty");
+  EXPECT_EQ(image_size_problem(-4294967296, 3), "-4294967296 x 3 pixels: empty");
+  EXPECT_NE(image_size_problem(INT64_MAX, INT64_MAX), "");
+}
+
+void put32be(Bytes& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+// A PNG chunk: length, type, data, CRC-32 (PNG spec, 5.3; the bitwise form).
+void put_png_chunk(Bytes& out, const char* type, const Bytes& data) {
+  put32be(out, static_cast<std::uint32_t>(data.size()));
+  Bytes body(type, type + 4);
+  body.insert(body.end(), data.begin(), data.end());
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::uint8_t b : body) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  out.insert(out.end(), body.begin(), body.end());
+  put32be(out, crc ^ 0xFFFFFFFFu);
+}
+
+// Signature, IHDR of an 8-bit RGB image of w x h, IEND: only the header a
+// reader must check before it allocates anything.
+Bytes png_header_only(std::uint32_t w, std::uint32_t h) {
+  Bytes out{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  Bytes ihdr;
+  put32be(ihdr, w);
+  put32be(ihdr, h);
+  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});
+  put_png_chunk(out, "IHDR", ihdr);
+  put_png_chunk(out, "IEND", {});
+  return out;
+}
+
+void expect_read_error(const std::function<void()>& call, const fs::path& file, const std::string& reason) {
+  try {
+    call();
+    ADD_FAILURE() << "no error for " << file;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::input) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": cannot read image: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImageIo, PngAndTgaHeadersBeyondTheLimitsAreRefused) {
+  const fs::path dir = fresh_dir("png_limits");
+  save_bytes(dir / "wide.png", png_header_only(16384, 16384));
+  expect_read_error([&] { read_image8(dir / "wide.png"); }, dir / "wide.png",
+                    "16384 x 16384 pixels: wider than the limit of 8192");
+  save_bytes(dir / "many.png", png_header_only(6000, 6000));
+  expect_read_error([&] { read_image_float(dir / "many.png"); }, dir / "many.png",
+                    "6000 x 6000 pixels: more than the limit of 33554432 pixels");
+  Bytes tall = true_colour_tga(Image8(1, 1, 3), false, false);
+  tall[14] = 0x01;  // height 8193, little-endian at bytes 14-15
+  tall[15] = 0x20;
+  save_bytes(dir / "tall.tga", tall);
+  expect_read_error([&] { read_image8(dir / "tall.tga"); }, dir / "tall.tga", "taller than the limit of 8192");
+}
+
+// A real EXR with its dataWindow attribute rewritten to (0,0)-(w-1,h-1) and
+// zeros appended for the longer line offset table: a small file whose header
+// claims a huge image.
+void write_exr_claiming(const fs::path& file, int w, int h) {
+  write_exr(file, pattern_f(4, 4, 3));
+  Bytes bytes = load_bytes(file);
+  const std::string key("dataWindow\0box2i\0", 17);
+  const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
+  ASSERT_NE(at, bytes.end());
+  const std::size_t box = static_cast<std::size_t>(at - bytes.begin()) + key.size() + 4;  // after the size
+  const std::int32_t window[4] = {0, 0, w - 1, h - 1};
+  std::memcpy(bytes.data() + box, window, sizeof(window));  // little-endian, as EXR
+  bytes.resize(bytes.size() + 65536, 0);
+  save_bytes(file, bytes);
+}
+
+TEST(ImageIo, ExrHeadersBeyondTheLimitsAreRefused) {
+  const fs::path dir = fresh_dir("exr_limits");
+  write_exr_claiming(dir / "wide.exr", 20000, 20000);
+  ASSERT_LT(fs::file_size(dir / "wide.exr"), 100000u);
+  expect_read_error([&] { read_image_float(dir / "wide.exr"); }, dir / "wide.exr",
+                    "20000 x 20000 pixels: wider than the limit of 8192");
+  // OpenEXR's own guard refuses an absurd window when it reads the header.
+  write_exr_claiming(dir / "absurd.exr", 100000, 100000);
+  expect_read_error([&] { read_image_float(dir / "absurd.exr"); }, dir / "absurd.exr", "maximum width of 32768");
+  write_exr_claiming(dir / "many.exr", 6000, 6000);
+  expect_read_error([&] { read_image_float(dir / "many.exr"); }, dir / "many.exr",
+                    "6000 x 6000 pixels: more than the limit of 33554432 pixels");
+}
+
+TEST(ImageIo, FifosDevicesAndHugeFilesAreRefusedBeforeReading) {
+  const fs::path dir = fresh_dir("bounded");
+  const fs::path fifo = dir / "fifo.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_read_error([&] { read_image8(fifo); }, fifo, "not a regular file");  // no writer: would hang
+  expect_read_error([&] { read_image_float("/dev/zero"); }, "/dev/zero", "not a regular file");
+  const fs::path huge = dir / "huge.exr";
+  { std::ofstream create(huge); }
+  fs::resize_file(huge, kMaxImageFileBytes + 1);  // sparse: no disk used
+  expect_read_error([&] { read_image_float(huge); }, huge,
+                    std::to_string(kMaxImageFileBytes + 1) + " bytes; the limit is 513 MiB");
 }
 
 TEST(ImageIo, WriteIntoMissingDirectoryLeavesNothing) {

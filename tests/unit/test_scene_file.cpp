@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,7 +13,8 @@
 #include "scene/materials.h"
 #include "scene/scene_file.h"
 #include "util/error.h"
-#include "test_paths.h"
+#include "util/input_limits.h"
+#include "test_files.h"
 
 namespace sheen {
 namespace {
@@ -19,17 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::path(SHEEN_TEST_TMP) / "scene_file" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test::write_text;
 
-fs::path write_text(const fs::path& file, const std::string& text) {
-  std::ofstream(file, std::ios::binary) << text;
-  return file;
-}
+fs::path test_dir(const std::string& name) { return test::fresh_test_dir("scene_file", name); }
 
 void expect_vec_near(const glm::dvec3& got, const glm::dvec3& want, double tolerance = 1e-12) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], tolerance) << "component " << i;
@@ -199,8 +194,12 @@ const BadCase kBadCases[] = {
     {R"({"camera": {"at": [0, 0]}})", "camera.at", "expected 3 numbers, got 2"},
     {R"({"camera": {"up": "y"}})", "camera.up", "expected an array of 3 numbers"},
     {R"({"light": {"position": [0, "a", 0]}})", "light.position[1]", "expected a number"},
-    {R"({"image": {"width": 0}})", "image.width", "0 is outside 1..16384"},
-    {R"({"image": {"height": 16385}})", "image.height", "outside 1..16384"},
+    {R"({"image": {"width": 0}})", "image.width", "0 is outside 1..8192"},
+    {R"({"image": {"height": 8193}})", "image.height", "outside 1..8192"},
+    {R"({"image": {"width": 8192, "height": 8192}})", "image", "more than the limit of 33554432 pixels"},
+    {R"({"image": {"width": 4096, "height": 4096, "msaa_samples": 5}})", "image.msaa_samples",
+     "more than the limit of 67108864 samples"},
+    {R"({"tolerance": {"position_deviation": 8193}})", "tolerance.position_deviation", "outside 0..8192"},
     {R"({"torus": {"steps_u": 4097}})", "torus.steps_u", "outside 1..4096"},
     {R"({"torus": {"steps_v": 0}})", "torus.steps_v", "outside 1..2048"},
     {R"({"torus": {"major_radius": 0}})", "torus.major_radius", "not > 0"},
@@ -286,6 +285,65 @@ TEST(SceneFile, FileErrors) {
   e = thrown_by([&] { load_scene(huge); });
   EXPECT_EQ(e.code(), ExitCode::input);
   EXPECT_NE(std::string(e.what()).find("huge.json: invalid JSON"), std::string::npos) << e.what();
+}
+
+// util/input_limits.h: the largest scenes allowed still parse.
+TEST(SceneFile, ScenesAtTheLimitsAreAccepted) {
+  const Scene wide = scene_from_json(json::parse(R"({"image": {"width": 8192, "height": 4096}})"), "wide.json");
+  EXPECT_EQ(wide.width, 8192);
+  const Scene msaa = scene_from_json(
+      json::parse(R"({"image": {"width": 4096, "height": 4096, "msaa_samples": 4}})"), "msaa.json");
+  EXPECT_EQ(msaa.msaa_samples, 4);
+  const Scene named = scene_from_json(json{{"name", std::string(kMaxSceneNameBytes, 'n')}}, "named.json");
+  EXPECT_EQ(named.name.size(), kMaxSceneNameBytes);
+}
+
+// Text quoted from a file is cut to a few dozen bytes, so that a huge key or
+// value gives a one-line message of bounded length.
+TEST(SceneFile, HugeKeysAndValuesGiveShortMessages) {
+  const std::string big(100000, 'x');
+  const json cases[] = {json{{big, 1}},
+                        json{{"light", {{big, 1}}}},
+                        json{{"name", big}},
+                        json{{"name", std::string(kMaxSceneNameBytes + 1, 'n')}},
+                        json{{"material", big}},
+                        json{{"image", {{"format", std::string(4000, 'f')}}}},
+                        json{{"light", {{"color", std::string(4000, 'c')}}}},
+                        json{{"image", {{"width", big}}}}};
+  for (const json& document : cases) {
+    const Error e = thrown_by([&] { scene_from_json(document, "big.json"); });
+    EXPECT_EQ(e.code(), ExitCode::input);
+    const std::string message = e.what();
+    EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
+    EXPECT_EQ(message.rfind("big.json: ", 0), 0u) << message.substr(0, 300);
+  }
+  const Error name = thrown_by([&] { scene_from_json(json{{"name", big}}, "big.json"); });
+  EXPECT_STREQ(name.what(), "big.json: name: 100000 bytes; the limit is 200");
+}
+
+TEST(SceneFile, HugeFilesFifosAndDevicesAreRefusedBeforeReading) {
+  const fs::path dir = test_dir("bounded");
+  const fs::path big = write_text(dir / "big.json", "{\"name\": \"" + std::string(kMaxSceneFileBytes, 'n') + "\"}");
+  Error e = thrown_by([&] { load_scene(big); });
+  EXPECT_EQ(e.code(), ExitCode::input);
+  EXPECT_EQ(std::string(e.what()), big.string() + ": cannot read the scene: " +
+                                       std::to_string(fs::file_size(big)) + " bytes; the limit is 1 MiB");
+  const fs::path fifo = dir / "fifo.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  e = thrown_by([&] { load_scene(fifo); });  // no writer: a blocking open would hang here
+  EXPECT_EQ(std::string(e.what()), fifo.string() + ": cannot read the scene: not a regular file");
+  e = thrown_by([&] { load_scene("/dev/zero"); });
+  EXPECT_EQ(std::string(e.what()), "/dev/zero: cannot read the scene: not a regular file");
+}
+
+// nlohmann's parse error quotes the token it read, here a 500 KB string.
+TEST(SceneFile, ParseErrorsQuoteAShortPrefix) {
+  const fs::path dir = test_dir("parse_error");
+  const fs::path file = write_text(dir / "token.json", "{\"name\": \"" + std::string(500000, 'n') + "\u0001\"}");
+  const Error e = thrown_by([&] { load_scene(file); });
+  const std::string message = e.what();
+  EXPECT_EQ(message.rfind(file.string() + ": invalid JSON: [json.exception.parse_error", 0), 0u) << message;
+  EXPECT_LT(message.size(), file.string().size() + 250) << message.size();
 }
 
 TEST(SceneFile, OverridesSetValues) {
