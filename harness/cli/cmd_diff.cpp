@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <string>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 #include "compare/compare_json.h"
 #include "image/image_io.h"
 #include "scene/scene_file.h"
+#include "util/json_text.h"
 
 namespace sheen::cli {
 namespace {
@@ -78,7 +80,7 @@ void print_result(const DiffOptions& o, const Tolerances& tol, const CompareResu
   j["tolerance"] = tolerances_json(tol);
   j["envelope"] = o.envelope;  // "" without --envelope
   j["exit_code"] = verdict_exit_code(result.verdict);
-  std::cout << j.dump() << '\n';
+  std::cout << json_text(j) << '\n';
 }
 
 // Names the file behind an error that compare_images cannot name: a NaN or
@@ -125,6 +127,10 @@ int run_diff_reporting_errors(const DiffOptions& o) {
     return SizeMismatch::kDiffExitCode;
   } catch (const Error& e) {
     std::fprintf(stderr, "sheen diff: %s\n", e.what());
+    return kFileErrorExit;
+  } catch (const std::bad_alloc&) {
+    // idiff's codes have no "out of memory": the images could not be loaded.
+    std::fprintf(stderr, "sheen diff: %s vs %s: out of memory\n", o.reference.c_str(), o.result.c_str());
     return kFileErrorExit;
   }
 }

@@ -1,5 +1,6 @@
 // sheen: headless GLSL shader regression harness and grader.
 #include <cstdio>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -35,6 +36,11 @@ int main(int argc, char** argv) {
   } catch (const sheen::Error& e) {
     std::fprintf(stderr, "sheen: %s\n", e.what());
     return static_cast<int>(e.code());
+  } catch (const std::bad_alloc&) {
+    // Every input is checked against its limit first (util/input_limits.h),
+    // so this is a memory limit (ulimit -v, a cgroup) below what they need.
+    std::fputs("sheen: out of memory (a memory limit below what these inputs need; docs/reliability.md)\n", stderr);
+    return static_cast<int>(sheen::ExitCode::out_of_memory);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sheen: internal error: %s\n", e.what());
     return 70;

@@ -4,12 +4,15 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <climits>
 
 #include "cpu/cpu_renderer.h"
 #include "exact/exact_renderer.h"
 #include "golden/check_report.h"
 #include "image/image_io.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace sheen::cli {
 namespace fs = std::filesystem;
@@ -73,7 +76,8 @@ bool is_image_file_name(const fs::path& p) { return p.extension() == ".png" || p
 // -o FILE for one scene (its extension picks the format), else -o DIR.
 fs::path output_path(const RenderJobOptions& options, Scene& scene, std::size_t scene_count) {
   const fs::path out = options.output;
-  if (is_image_file_name(out) && !fs::is_directory(out)) {
+  std::error_code ec;  // a name too long to look up is no folder; writing it says why
+  if (is_image_file_name(out) && !fs::is_directory(out, ec)) {
     if (scene_count != 1)
       throw Error(ExitCode::usage, fmt::format("-o {}: a file name takes one scene, got {}", out.string(), scene_count));
     scene.format = out.extension() == ".exr" ? OutputFormat::exr : OutputFormat::png;
@@ -88,14 +92,32 @@ void ensure_parent(const fs::path& file) {
   if (ec) throw Error(ExitCode::output, fmt::format("{}: cannot create directory: {}", file.parent_path().string(), ec.message()));
 }
 
-// An image is replaced atomically; replacing one is said, never silent.
+// NAME.png needs NAME.png.json beside it and, while they are written, a
+// temporary ".NAME.png.json.tmp-PID-N" within NAME_MAX (255 bytes on every
+// Linux file system): refused up front, so that neither is written.
+void require_output_name_fits(const fs::path& file) {
+  constexpr std::size_t kLongestOutputName = NAME_MAX - 30;
+  const std::size_t length = file.filename().string().size();
+  if (length > kLongestOutputName)
+    throw Error(ExitCode::output, fmt::format("{}: cannot write: the file name is {} bytes; the limit is {}",
+                                              file.string(), length, kLongestOutputName));
+}
+
+// An image and its sidecar are written both or neither: the sidecar's
+// temporary file is written first and renamed last, after the image
+// (util/atomic_file.h), as golden_store.h does. Replacing an image is said,
+// never silent.
 void write_result(const fs::path& file, const ImageF& image, const nlohmann::json& metadata, std::ostream& out) {
-  const bool existed = fs::exists(file);
+  require_output_name_fits(file);
+  std::error_code ec;
+  const bool existed = fs::exists(file, ec);
   ensure_parent(file);
-  write_image(file, file.extension() == ".png" ? keep_channels(image, 3) : image);
   fs::path sidecar = file;
   sidecar += ".json";
-  write_json_file(sidecar, metadata);
+  write_file_atomic(sidecar, [&](const fs::path& tmp) {
+    write_text_file(tmp, json_text(metadata, 2) + "\n");
+    write_image(file, file.extension() == ".png" ? keep_channels(image, 3) : image);
+  });
   if (existed) out << "  (replaced " << file.string() << ")\n";
 }
 

@@ -10,6 +10,7 @@
 #include "golden/output_dir.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace sheen {
 namespace fs = std::filesystem;
@@ -59,7 +60,7 @@ std::string check_detail(const SceneCheck& c) { return c.metrics ? c.metrics->su
 
 void write_json_file(const fs::path& file, const nlohmann::json& doc) {
   if (!file.parent_path().empty()) make_output_dir(file.parent_path());
-  write_text_file(file, doc.dump(2) + "\n");
+  write_text_file(file, json_text(doc, 2) + "\n");
 }
 
 void write_check_images(const fs::path& dir, OutputFormat format, const ImageF& gpu, const ImageF* golden,

@@ -149,8 +149,4 @@ TaskGrade task_from_json(const nlohmann::json& j) {
   }
 }
 
-std::string json_text(const nlohmann::json& doc, int indent) {
-  return doc.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
 }  // namespace sheen

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "util/json_text.h"
+
 namespace sheen {
 
 enum class TaskStatus { pass, partial, fail, compile_error, link_error, missing_file, timeout, crash };
@@ -76,9 +78,5 @@ TaskGrade failed_task(int task, TaskStatus status, std::string reason);
 nlohmann::json task_json(const TaskGrade& grade);
 // Error(input) naming the key if the document is not a task result.
 TaskGrade task_from_json(const nlohmann::json& doc);
-
-// JSON text safe for any bytes: invalid UTF-8 (a student's file, a driver
-// log) is replaced by U+FFFD instead of throwing.
-std::string json_text(const nlohmann::json& doc, int indent = -1);
 
 }  // namespace sheen

@@ -3,6 +3,7 @@
 #include <climits>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,9 @@ template <class Encode>
 void write_encoded(const std::filesystem::path& file, const Image8& image, Encode encode) {
   image_detail::require_writable(file, image);
   Bytes bytes;
-  if (encode(&bytes) == 0 || bytes.empty()) image_detail::throw_write_error(file, "encoder failed");
+  // With the arguments checked, stb's encoders fail only when malloc does:
+  // out of memory (exit 8), not an output error.
+  if (encode(&bytes) == 0 || bytes.empty()) throw std::bad_alloc();
   image_detail::write_bytes_atomic(file, bytes);
 }
 

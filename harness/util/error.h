@@ -15,6 +15,7 @@ enum class ExitCode : int {
   shader = 5,       // shader compile or link error
   gl_error = 6,     // glGetError after a draw, or an incomplete framebuffer
   output = 7,       // an output file could not be written
+  out_of_memory = 8,  // std::bad_alloc: the inputs are within their limits, the memory is not
 };
 
 class Error : public std::runtime_error {
