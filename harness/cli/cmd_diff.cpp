@@ -2,6 +2,7 @@
 // two-tier tolerance model (docs/tolerances.md). Exit codes are idiff's:
 // 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -126,6 +127,11 @@ int run_diff_reporting_errors(const DiffOptions& o) {
     std::fprintf(stderr, "sheen diff: %s vs %s: %s\n", o.reference.c_str(), o.result.c_str(), e.what());
     return SizeMismatch::kDiffExitCode;
   } catch (const Error& e) {
+    std::fprintf(stderr, "sheen diff: %s\n", e.what());
+    return kFileErrorExit;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system refuses (ENAMETOOLONG, ELOOP) while --mask or
+    // --diff is written: a file error too; e.what() names the path.
     std::fprintf(stderr, "sheen diff: %s\n", e.what());
     return kFileErrorExit;
   } catch (const std::bad_alloc&) {

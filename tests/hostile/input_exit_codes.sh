@@ -33,6 +33,9 @@ expect_output "cannot read the scene: File name too long"
 expect_exit 4 "$SHEEN" diff "$WORK/out/00_red.png" "$WORK/$long.png"
 expect_output "cannot read image: File name too long"
 one_line
+expect_exit 4 "$SHEEN" diff "$WORK/out/00_red.png" "$WORK/out/00_red.png" --mask "$WORK/$long/mask.png"
+expect_output "File name too long"
+one_line
 
 # 8192 x 4096 on the CPU needs about 1.2 GB; 400 MB is enough to start.
 expect_exit 8 bash -c 'ulimit -v 409600 && exec "$@"' - "$SHEEN" render --renderer cpu \
