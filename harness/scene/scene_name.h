@@ -2,15 +2,11 @@
 // A scene's name becomes a file name: `render -o DIR` writes DIR/NAME.png and
 // its sidecar, the grader saves NAME.render.png, the variant cache makes a
 // folder NAME/. So a name must be one path component that stays in its folder.
-#include <cstddef>
 #include <string>
 
-namespace sheen {
+#include "util/input_limits.h"  // kMaxSceneNameBytes
 
-// NAME_MAX is 255 bytes on Linux; the longest name sheen derives from a scene
-// name is the temporary file of a picture, ".NAME.render.png.tmp-PID-N"
-// (about 40 bytes more).
-inline constexpr std::size_t kMaxSceneNameBytes = 200;
+namespace sheen {
 
 // Error(ExitCode::input) "LABEL: name "...": WHY" unless `name` is a file
 // name that cannot leave its folder: not empty, not "." or "..", no '/' (the
