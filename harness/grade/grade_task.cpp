@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <regex>
 
 #include <fmt/format.h>
 
@@ -13,6 +12,7 @@
 #include "golden/output_dir.h"
 #include "golden/golden_store.h"
 #include "image/image_io.h"
+#include "grade/compiler_log.h"
 #include "grade/leniency.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
@@ -48,16 +48,6 @@ long long count_nonfinite(const ImageF& image) {
           break;
         }
   return count;
-}
-
-// The first line number a driver log names: Mesa "0:12(3): error", NVIDIA
-// "0(12) : error".
-std::optional<int> first_log_line(const std::string& log) {
-  static const std::regex mesa("\\b\\d+:(\\d+)\\(\\d+\\)");
-  static const std::regex nvidia("\\b\\d+\\((\\d+)\\)\\s*:");
-  std::smatch m;
-  if (std::regex_search(log, m, mesa) || std::regex_search(log, m, nvidia)) return std::stoi(m[1].str());
-  return std::nullopt;
 }
 
 void record_shader_error(TaskGrade& grade, const ShaderError& e) {

@@ -29,6 +29,9 @@ struct ShaderVariant {
   ShaderPair shaders;
 };
 
+// Both texts equal (paths aside).
+bool same_sources(const ShaderPair& a, const ShaderPair& b);
+
 // strict: only the original.
 std::vector<ShaderVariant> shader_variants(const ShaderPair& original, bool strict);
 
