@@ -14,6 +14,7 @@
 #include "image/image_io.h"
 #include "grade/compiler_log.h"
 #include "grade/leniency.h"
+#include "grade/submitted_source.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
 
@@ -48,6 +49,16 @@ long long count_nonfinite(const ImageF& image) {
           break;
         }
   return count;
+}
+
+// A NUL outside comments: Mesa would end the source there (it reads a C
+// string), so nothing after it would be compiled.
+TaskGrade nul_byte_task(int task, const ShaderSource& source, int line) {
+  TaskGrade grade = failed_task(task, TaskStatus::compile_error,
+                                fmt::format("{}:{}: NUL byte outside a comment", source.path.string(), line));
+  grade.file = source.path.string();
+  grade.line = line;
+  return grade;
 }
 
 void record_shader_error(TaskGrade& grade, const ShaderError& e) {
@@ -192,6 +203,10 @@ TaskGrade grade_task(const TaskInput& input) {
   // Messages name the submission's file, not where the grader found it.
   original.vertex.path = input.vertex_file.filename();
   original.fragment.path = input.fragment_file.filename();
+  for (ShaderSource* source : {&original.vertex, &original.fragment}) {
+    source->text = course_compiler_input(source->text);
+    if (const auto line = first_nul_line(source->text)) return nul_byte_task(input.task, *source, *line);
+  }
   AssetLibrary assets;
   GlRenderer renderer(parse_gpu_selection(input.gpu), assets);
   grade.driver = driver_json(renderer.driver());
@@ -199,7 +214,14 @@ TaskGrade grade_task(const TaskInput& input) {
   VariantSearch variants(input.task, cache);
   TaskContext ctx{input, renderer, original, variants};
   std::optional<ImageF> first = choose_variant(ctx, original, grade);
-  if (first) judge_scenes(ctx, std::move(first), grade);
+  if (!first) return grade;
+  if (!writes_fragment_output(ctx.shaders.fragment.text)) {
+    grade.status = TaskStatus::fail;
+    grade.reason = original.fragment.path.string() + " never writes gl_FragColor (nor gl_FragData)";
+    grade.file = original.fragment.path.string();
+    return grade;
+  }
+  judge_scenes(ctx, std::move(first), grade);
   return grade;
 }
 

@@ -287,8 +287,16 @@ TEST(GradeSubmission, HostileAndBrokenFilesCostTheirTaskOnly) {
   write_file(dir / "02_diffuse.frag", diffuse);
   write_file(dir / "03_bump_diffuse.frag", "// caf\xe9 \xff\n" + read_file(dir / "03_bump_diffuse.frag"));
   write_file(dir / "04_specular.frag", "uniform vec4 LMs;\nvoid shade() { gl_FragColor = LMs; }\n");  // no main
+  write_file(dir / "05_diffspec.frag", "\xEF\xBB\xBF" + read_file(dir / "05_diffspec.frag"));  // a UTF-8 BOM
+  write_file(dir / "06_bump_lit.frag", std::string("// \0\n", 5) + read_file(dir / "06_bump_lit.frag"));
+  write_file(dir / "07_reflection.frag", "uniform vec4 LMa;\n\nvoid main() { vec4 c = LMa; }\n" + std::string(1, '\0'));
+  write_file(dir / "08_bump_reflection.frag", "uniform vec4 LMa;\nvoid main() { vec4 c = LMa; }\n");
   const Graded& g = graded("hostile", "", dir);
-  expect_grades(g, {"missing-file", "compile-error", "compile-error", P, "link-error", P, P, P, P, P}, 60.0);
+  expect_grades(g, {"missing-file", "compile-error", "compile-error", P, "link-error", P, P, "compile-error", "fail", P},
+                40.0, {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "08_bump_reflection.frag"});
+  EXPECT_EQ(task_of(g, 7)["reason"], "07_reflection.frag:4: NUL byte outside a comment");
+  EXPECT_EQ(task_of(g, 7)["line"], 4);
+  EXPECT_EQ(task_of(g, 8)["reason"], "08_bump_reflection.frag never writes gl_FragColor (nor gl_FragData)");
   EXPECT_FALSE(task_of(g, 4)["log"].get<std::string>().empty());
   EXPECT_NE(task_of(g, 0)["reason"].get<std::string>().find("outside"), std::string::npos);
   EXPECT_NE(task_of(g, 1)["reason"].get<std::string>().find("file too large"), std::string::npos);

@@ -1,4 +1,4 @@
-// The leniency rewriter and the log reader on hostile
+// The leniency rewriter, the log reader and the byte checks on hostile
 // text (docs/reliability.md, promise 6): inputs that overflowed the stack of
 // the std::regex they replaced, or would take quadratic time. Each runs on a
 // megabyte; the assertions are on the results (a quadratic scan would not
@@ -10,6 +10,7 @@
 #include "grade/compiler_log.h"
 #include "grade/glsl_tokens.h"
 #include "grade/leniency.h"
+#include "grade/submitted_source.h"
 
 namespace sheen {
 namespace {
@@ -91,6 +92,26 @@ TEST(LeniencyHostile, LogNumbersTooLargeAndLongDigitRuns) {
   EXPECT_EQ(first_log_line(digits + ":" + digits + "(" + digits), std::nullopt);
   EXPECT_EQ(first_log_line(digits + " 0:5(1): error"), 5);
   EXPECT_TRUE(mesa_errors(std::string(kMegabyte, ':') + "(").empty());
+}
+
+TEST(LeniencyHostile, ByteOrderMarkAndNulBytes) {
+  EXPECT_EQ(course_compiler_input("\xEF\xBB\xBFvoid main() {}"), "void main() {}");
+  EXPECT_EQ(course_compiler_input("void main() {} \xEF\xBB\xBF"), "void main() {} \xEF\xBB\xBF");  // only at the start
+  const char comment_nuls[] = "// a\0b\nvoid main() {} /* \0 */\n";
+  const std::string in_comment(comment_nuls, sizeof comment_nuls - 1);
+  EXPECT_EQ(course_compiler_input(in_comment), std::string("// a b\nvoid main() {} /*   */\n"));
+  EXPECT_EQ(first_nul_line(course_compiler_input(in_comment)), std::nullopt);
+  const char code_nul[] = "void main()\n{\n  x\0;\n}\n";
+  const std::string in_code(code_nul, sizeof code_nul - 1);
+  EXPECT_EQ(first_nul_line(in_code), 3);
+  EXPECT_EQ(first_nul_line(std::string(kMegabyte, '\n') + std::string(1, '\0')), static_cast<int>(kMegabyte) + 1);
+}
+
+TEST(LeniencyHostile, FragmentOutputIsFoundInCodeOrMacrosOnly) {
+  EXPECT_TRUE(writes_fragment_output("void main() { gl_FragColor = vec4(1.0); }"));
+  EXPECT_TRUE(writes_fragment_output("void main() { gl_FragData[0] = vec4(1.0); }"));
+  EXPECT_TRUE(writes_fragment_output("#define OUT gl_FragColor\nvoid main() { OUT = vec4(1.0); }"));
+  EXPECT_FALSE(writes_fragment_output("// gl_FragColor = vec4(1.0);\nvoid main() { vec4 gl_FragColorX; }"));
 }
 
 }  // namespace
