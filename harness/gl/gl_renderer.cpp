@@ -439,6 +439,12 @@ GlRenderOutput GlRenderer::render(const Scene& scene, const ShaderPair& shaders)
   return impl_->render(scene, shaders);
 }
 
+void GlRenderer::compile(const ShaderPair& shaders) {
+  impl_->context->make_current();
+  RenderStats stats;
+  impl_->program_for(shaders, stats);
+}
+
 const DriverInfo& GlRenderer::driver() const { return impl_->context->driver(); }
 double GlRenderer::context_ms() const { return impl_->context_ms; }
 

@@ -98,6 +98,9 @@ class GlRenderer {
   // scene.msaa_samples > 1 draws into a multisample FBO resolved before
   // readback (Error(gl_error) naming the scene above GL_MAX_SAMPLES).
   GlRenderOutput render(const Scene& scene, const ShaderPair& shaders);
+  // Compiles and links the pair for later renders (kept like theirs), or
+  // throws ShaderError: a shader's errors without drawing anything.
+  void compile(const ShaderPair& shaders);
 
   const DriverInfo& driver() const;
   double context_ms() const;  // time spent creating the context

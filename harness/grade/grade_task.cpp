@@ -14,6 +14,7 @@
 #include "image/image_io.h"
 #include "grade/compiler_log.h"
 #include "grade/leniency.h"
+#include "grade/loop_counter.h"
 #include "grade/submitted_source.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
@@ -27,7 +28,9 @@ struct TaskContext {
   GlRenderer& renderer;
   ShaderPair shaders;
   VariantSearch& variants;
+  ShaderPair counted;         // shaders with their loops counted (grade/loop_counter.h)
   bool saved_a_pass = false;  // one passing scene's pictures are kept per task
+  bool loop_capped = false;   // a scene reached llvmpipe's loop cap: later ones are not rendered
 };
 
 // What a scene is judged against: the committed golden, or the variant
@@ -84,9 +87,26 @@ void save_pictures(TaskContext& ctx, const SceneGrade& s, const ImageF& golden, 
               error_mask_image(golden, render, scene.tolerances, 3, 0, envelope));
 }
 
+// The scene's float picture with the loops counted; as written if the
+// counted pair does not compile (nothing is detected then).
+ImageF counted_render(TaskContext& ctx, const Scene& scene) {
+  Scene float_scene = scene;
+  float_scene.format = OutputFormat::exr;
+  try {
+    return ctx.renderer.render(float_scene, ctx.counted).image;
+  } catch (const ShaderError&) {
+    ctx.counted = ctx.shaders;
+  }
+  return ctx.renderer.render(float_scene, ctx.shaders).image;
+}
+
+std::string loop_reason() { return fmt::format("loop does not end (reached {} iterations)", kLoopIterationCap); }
+
 // PNG scenes render to RGBA8 as `sheen check` does; the float render is
-// only for counting NaN/Inf, which an 8-bit target cannot show.
-SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene, const ImageF& render) {
+// only for counting NaN/Inf, which an 8-bit target cannot show, and loops
+// that reach llvmpipe's cap (a sentinel colour). It comes first: a scene
+// whose loops do not end is neither rendered again nor compared.
+SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene) {
   SceneGrade s;
   s.scene = scene.name;
   const StoredGolden golden = read_golden(golden_paths(file, scene.format, ctx.input.roots));
@@ -94,6 +114,14 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.reason = "no golden for " + file.string();
     return s;
   }
+  std::optional<ImageF> counted;
+  if (scene.format != OutputFormat::exr || !same_sources(ctx.counted, ctx.shaders)) counted = counted_render(ctx, scene);
+  if (const long long capped = counted ? count_loop_capped_pixels(*counted) : 0; capped > 0) {
+    ctx.loop_capped = true;
+    s.reason = fmt::format("{}: {} pixels", loop_reason(), capped);
+    return s;
+  }
+  const ImageF render = ctx.renderer.render(scene, ctx.shaders).image;
   const ImageF* envelope = golden.envelope ? &*golden.envelope : nullptr;
   Judged j{compare_images(*golden.image, render, scene.tolerances, 3, 0, envelope), &*golden.image, envelope};
   s.variant = "reference";
@@ -109,12 +137,7 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
   s.verdict = verdict_name(r.verdict);
   s.max_error = r.max_error;
   s.failing = r.pixels_failing;
-  s.nonfinite = r.nonfinite_count;
-  if (scene.format != OutputFormat::exr) {
-    Scene float_scene = scene;
-    float_scene.format = OutputFormat::exr;
-    s.nonfinite = count_nonfinite(ctx.renderer.render(float_scene, ctx.shaders).image);
-  }
+  s.nonfinite = counted ? count_nonfinite(*counted) : r.nonfinite_count;
   if (s.nonfinite > 0) {
     s.verdict = verdict_name(Verdict::fail);
     s.variant = "none";
@@ -124,12 +147,15 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
   return s;
 }
 
-SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file, const std::optional<ImageF>& first) {
+SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file) {
   SceneGrade s;
   s.scene = file.stem().string();
+  if (ctx.loop_capped) {
+    s.reason = "not judged: " + loop_reason();
+    return s;
+  }
   try {
-    const Scene scene = load_scene(file);
-    return grade_scene(ctx, file, scene, first ? *first : ctx.renderer.render(scene, ctx.shaders).image);
+    return grade_scene(ctx, file, load_scene(file));
   } catch (const Error& e) {
     if (e.code() == ExitCode::no_context) throw;
     s.reason = e.what();
@@ -137,30 +163,32 @@ SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file, const std::o
   return s;
 }
 
-// Tries the leniency variants on the first scene; the first that compiles
-// is kept in ctx.shaders and its render returned. nullopt: none compiled
-// (grade holds the original's error).
-std::optional<ImageF> choose_variant(TaskContext& ctx, const ShaderPair& original, TaskGrade& grade) {
-  const Scene scene = load_scene(ctx.input.scenes.front());
-  std::optional<ImageF> image;
+// Tries the leniency variants; the first that compiles and links is kept in
+// ctx.shaders. false: none did (grade holds the original's error).
+bool choose_variant(TaskContext& ctx, const ShaderPair& original, TaskGrade& grade) {
   const LeniencyOutcome outcome = first_accepted_variant(
-      original, ctx.input.strict, [&](const ShaderPair& shaders) { image = ctx.renderer.render(scene, shaders).image; });
+      original, ctx.input.strict, [&](const ShaderPair& shaders) { ctx.renderer.compile(shaders); });
   if (!outcome.accepted) {
     record_shader_error(grade, *outcome.original_error);
-    return std::nullopt;
+    return false;
   }
   ctx.shaders = outcome.accepted->shaders;
+  ctx.counted = with_loop_counters(ctx.shaders);
   grade.leniency = outcome.accepted->leniency;
   if (outcome.original_error) grade.log = outcome.original_error->log();
-  return image;
+  return true;
 }
 
-void judge_scenes(TaskContext& ctx, std::optional<ImageF> first, TaskGrade& grade) {
-  for (const auto& file : ctx.input.scenes) {
-    grade.scenes.push_back(grade_scene_file(ctx, file, first));
-    first.reset();
-  }
+void judge_scenes(TaskContext& ctx, TaskGrade& grade) {
+  for (const auto& file : ctx.input.scenes) grade.scenes.push_back(grade_scene_file(ctx, file));
   score_from_scenes(grade);
+  if (ctx.loop_capped) {
+    // It would hang the course's GPU: no result, as if the time ran out.
+    grade.status = TaskStatus::timeout;
+    grade.score = 0.0;
+    grade.reason = loop_reason();
+    return;
+  }
   const auto nan_scenes = std::count_if(grade.scenes.begin(), grade.scenes.end(),
                                         [](const SceneGrade& s) { return s.nonfinite > 0; });
   if (nan_scenes > 0) {
@@ -212,16 +240,15 @@ TaskGrade grade_task(const TaskInput& input) {
   grade.driver = driver_json(renderer.driver());
   VariantCache cache(input.variant_cache, assets);
   VariantSearch variants(input.task, cache);
-  TaskContext ctx{input, renderer, original, variants};
-  std::optional<ImageF> first = choose_variant(ctx, original, grade);
-  if (!first) return grade;
+  TaskContext ctx{input, renderer, original, variants, original};
+  if (!choose_variant(ctx, original, grade)) return grade;
   if (!writes_fragment_output(ctx.shaders.fragment.text)) {
     grade.status = TaskStatus::fail;
     grade.reason = original.fragment.path.string() + " never writes gl_FragColor (nor gl_FragData)";
     grade.file = original.fragment.path.string();
     return grade;
   }
-  judge_scenes(ctx, std::move(first), grade);
+  judge_scenes(ctx, grade);
   return grade;
 }
 

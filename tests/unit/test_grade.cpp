@@ -216,10 +216,13 @@ TEST(GradeSubmission, StarterFailsEveryTask) {
   for (int t = 1; t < kTaskCount; ++t) expect_blame_counts(g, t, 0, 0);
 }
 
+// llvmpipe ends the loop after 65 535 iterations; the counted render tells
+// (grade/loop_counter.h), well within the default --timeout.
 TEST(GradeSubmission, InfiniteLoopTimesOutAndOnlyThatTask) {
-  const Graded& g = graded("infinite_loop", "--timeout 4");
+  const Graded& g = graded("infinite_loop");
   expect_grades(g, {P, P, P, P, "timeout", P, P, P, P, P}, 90.0);
   EXPECT_EQ(task_of(g, 4)["score"], 0.0);
+  EXPECT_EQ(task_of(g, 4)["reason"], "loop does not end (reached 65535 iterations)");
 }
 
 TEST(GradeSubmission, CompileErrorNamesFileLineAndLog) {

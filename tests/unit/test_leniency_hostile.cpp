@@ -1,4 +1,4 @@
-// The leniency rewriter, the log reader and the byte checks on hostile
+// The leniency rewriter, the loop counter and the log reader on hostile
 // text (docs/reliability.md, promise 6): inputs that overflowed the stack of
 // the std::regex they replaced, or would take quadratic time. Each runs on a
 // megabyte; the assertions are on the results (a quadratic scan would not
@@ -10,6 +10,7 @@
 #include "grade/compiler_log.h"
 #include "grade/glsl_tokens.h"
 #include "grade/leniency.h"
+#include "grade/loop_counter.h"
 #include "grade/submitted_source.h"
 
 namespace sheen {
@@ -52,6 +53,7 @@ TEST(LeniencyHostile, DeepNestingAndUnbalancedBrackets) {
     EXPECT_NE(copy_written_varyings(src).find("sheen_a ="), std::string::npos);
     const std::string line1 = "0:2(15): error: value of type vec4 cannot be assigned to variable of type vec3\n";
     EXPECT_GE(make_conversions_explicit(src, line1).size(), src.size());
+    EXPECT_EQ(with_loop_counters({{"v", src}, {"f", src}}).fragment.text, src);  // no loop
   }
 }
 
@@ -71,7 +73,7 @@ TEST(LeniencyHostile, ManyErrorsOnOneLine) {
   EXPECT_EQ(wrapped, static_cast<std::size_t>(count));
 }
 
-TEST(LeniencyHostile, ManyVaryings) {
+TEST(LeniencyHostile, ManyVaryingsAndLoops) {
   std::string src = "varying vec3";
   std::string body;
   for (int i = 0; i < 50000; ++i) {
@@ -82,6 +84,12 @@ TEST(LeniencyHostile, ManyVaryings) {
   const std::string out = copy_written_varyings(src);
   EXPECT_NE(out.find("vec3 sheen_v49999;"), std::string::npos);
   EXPECT_NE(out.find(" sheen_v49999 += 1.0;"), std::string::npos);
+  const ShaderPair counted = with_loop_counters({{"v", "void main() {}"}, {"f", src}});
+  std::size_t ticks = 0;
+  for (std::size_t at = counted.fragment.text.find("(x) && sheen_loop_tick()"); at != std::string::npos;
+       at = counted.fragment.text.find("(x) && sheen_loop_tick()", at + 1))
+    ++ticks;
+  EXPECT_EQ(ticks, 50000u);
 }
 
 TEST(LeniencyHostile, LogNumbersTooLargeAndLongDigitRuns) {
