@@ -217,10 +217,13 @@ TEST(GradeSubmission, StarterFailsEveryTask) {
   for (int t = 1; t < kTaskCount; ++t) expect_blame_counts(g, t, 0, 0);
 }
 
+// llvmpipe ends the loop after 65 535 iterations; the counted render tells
+// (grade/loop_counter.h), well within the default --timeout.
 TEST(GradeSubmission, InfiniteLoopTimesOutAndOnlyThatTask) {
-  const Graded& g = graded("infinite_loop", "--timeout 4");
+  const Graded& g = graded("infinite_loop");
   expect_grades(g, {P, P, P, P, "timeout", P, P, P, P, P}, 90.0);
   EXPECT_EQ(task_of(g, 4)["score"], 0.0);
+  EXPECT_EQ(task_of(g, 4)["reason"], "loop does not end (reached 65535 iterations)");
 }
 
 TEST(GradeSubmission, CompileErrorNamesFileLineAndLog) {
@@ -293,8 +296,16 @@ TEST(GradeSubmission, HostileAndBrokenFilesCostTheirTaskOnly) {
   write_file(dir / "02_diffuse.frag", diffuse);
   write_file(dir / "03_bump_diffuse.frag", "// caf\xe9 \xff\n" + read_file(dir / "03_bump_diffuse.frag"));
   write_file(dir / "04_specular.frag", "uniform vec4 LMs;\nvoid shade() { gl_FragColor = LMs; }\n");  // no main
+  write_file(dir / "05_diffspec.frag", "\xEF\xBB\xBF" + read_file(dir / "05_diffspec.frag"));  // a UTF-8 BOM
+  write_file(dir / "06_bump_lit.frag", std::string("// \0\n", 5) + read_file(dir / "06_bump_lit.frag"));
+  write_file(dir / "07_reflection.frag", "uniform vec4 LMa;\n\nvoid main() { vec4 c = LMa; }\n" + std::string(1, '\0'));
+  write_file(dir / "08_bump_reflection.frag", "uniform vec4 LMa;\nvoid main() { vec4 c = LMa; }\n");
   const Graded& g = graded("hostile", "", dir);
-  expect_grades(g, {"missing-file", "compile-error", "compile-error", P, "link-error", P, P, P, P, P}, 60.0);
+  expect_grades(g, {"missing-file", "compile-error", "compile-error", P, "link-error", P, P, "compile-error", "fail", P},
+                40.0, {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "08_bump_reflection.frag"});
+  EXPECT_EQ(task_of(g, 7)["reason"], "07_reflection.frag:4: NUL byte outside a comment");
+  EXPECT_EQ(task_of(g, 7)["line"], 4);
+  EXPECT_EQ(task_of(g, 8)["reason"], "08_bump_reflection.frag never writes gl_FragColor (nor gl_FragData)");
   EXPECT_FALSE(task_of(g, 4)["log"].get<std::string>().empty());
   EXPECT_NE(task_of(g, 0)["reason"].get<std::string>().find("outside"), std::string::npos);
   EXPECT_NE(task_of(g, 1)["reason"].get<std::string>().find("file too large"), std::string::npos);
