@@ -10,8 +10,12 @@ target_link_libraries(sheen_tests PRIVATE sheen_core GTest::gtest GTest::gtest_m
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "SHEEN_TEST_TMP_PATH=\"${CMAKE_CURRENT_BINARY_DIR}/tmp\";SHEEN_BINARY_PATH=\"$<TARGET_FILE:sheen>\"")
 add_dependencies(sheen_tests sheen)
+# Gradings of committed submissions are shared between test processes
+# (unit/grade_test_util.h) within one ctest run: the fixture empties them first.
+add_test(NAME gradings/clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/tmp/gradings)
+set_tests_properties(gradings/clear PROPERTIES FIXTURES_SETUP gradings)
 gtest_discover_tests(sheen_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1" FIXTURES_REQUIRED gradings)
 
 # One `sheen check` test per scene file (docs/golden.md, "ctest"): name
 # check/<path under scenes/ without .json>, label task-NN from the NN_ prefix of

@@ -2,13 +2,22 @@
 // Shared by the tests that grade whole submissions (test_grade*.cpp): run
 // `sheen grade` on a folder once and check every task's status and blame.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -35,24 +44,63 @@ struct Graded {
   nlohmann::json doc;
 };
 
-// `sheen grade tests/submissions/NAME ARGS`, once per (name, args).
+// What identifies a grading's inputs: the binary (size and modification
+// time), the arguments and every file of the submission (name and bytes).
+inline std::string grading_key(const fs::path& dir, const std::string& args) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
+  auto mix = [&h](const std::string& bytes) {
+    for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xff) * 1099511628211ull;  // a separator, so "ab"+"c" != "a"+"bc"
+  };
+  const fs::path binary = SHEEN_BINARY;
+  mix(std::to_string(fs::file_size(binary)));
+  mix(std::to_string(fs::last_write_time(binary).time_since_epoch().count()));
+  mix(dir.string());
+  mix(args);
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_regular_file()) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    mix(file.filename().string());
+    mix(golden_test::read_file(file));
+  }
+  return fmt::format("{:016x}", h);
+}
+
+// `sheen grade DIR ARGS` (DIR: tests/submissions/NAME unless given). A
+// committed submission is graded once per set of inputs, whichever test
+// process asks first: ctest runs every test in a process of its own, so the
+// result is kept in SHEEN_TEST_TMP/gradings/<key>/ and a second process that
+// asks while the first grades waits on the folder's lock (flock) and reads
+// it. A folder made by the test itself is graded every time.
 inline const Graded& graded(const std::string& name, const std::string& args = "", fs::path dir = {}) {
   static std::map<std::string, Graded> cache;
   const std::string key = name + " " + args;
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  if (dir.empty()) dir = submissions() / name;
-  // Per test suite: ctest may run two suites' gradings of one submission at
-  // once, and one --out takes one grading at a time (docs/grading.md).
+  const bool shared = dir.empty();
+  if (shared) dir = submissions() / name;
   const std::string suite = ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name();
-  const fs::path work = tmp_dir(suite + "/sub_" + name + (args.empty() ? "" : "_args"));
-  const std::string line = std::string(SHEEN_BINARY) + " grade " + dir.string() + " --out " + (work / "out").string() +
-                           " --json " + (work / "result.json").string() + " " + args + " >" +
-                           (work / "log.txt").string() + " 2>&1";
-  const int status = std::system(line.c_str());
+  const fs::path work = shared && fs::is_directory(dir)
+                            ? fs::path(SHEEN_TEST_TMP) / "gradings" / (name + "-" + grading_key(dir, args))
+                            : tmp_dir(suite + "/sub_" + name + (args.empty() ? "" : "_args"));
+  fs::create_directories(work);
+  const int lock = ::open((work / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock >= 0) ::flock(lock, LOCK_EX);
+  if (!fs::exists(work / "exit_code.txt")) {
+    fs::remove_all(work / "out");
+    fs::remove(work / "result.json");
+    const std::string line = std::string(SHEEN_BINARY) + " grade " + dir.string() + " --out " +
+                             (work / "out").string() + " --json " + (work / "result.json").string() + " " + args +
+                             " >" + (work / "log.txt").string() + " 2>&1";
+    const int status = std::system(line.c_str());
+    std::ofstream(work / "exit_code.txt") << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  }
   Graded g;
-  g.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  g.code = std::stoi(golden_test::read_file(work / "exit_code.txt"));
   g.output = golden_test::read_file(work / "log.txt");
   if (fs::exists(work / "result.json")) g.doc = nlohmann::json::parse(golden_test::read_file(work / "result.json"));
+  if (lock >= 0) ::close(lock);
   return cache[key] = g;
 }
 

@@ -1,8 +1,8 @@
 // Classic bugs (docs/grading.md, "Classic bugs"): each submission in
 // tests/submissions/ is the reference with the one bug a student would write,
 // graded by the built binary; every task's status, blame and the total are
-// pinned. --timeout 120: a loaded machine must not turn a slow task into a
-// timeout (none of these loops).
+// pinned. Each grading is shared with the other suites' tests of the same
+// submission (grade_test_util.h).
 #include <gtest/gtest.h>
 
 #include "grade_test_util.h"
@@ -14,9 +14,7 @@ using namespace grade_test;
 const char* const F = "fail";
 const char* const H = "partial";
 const char* const V = "torus.vert";
-const char* const kArgs = "--timeout 120";
-
-const Graded& bug(const std::string& name) { return graded(name, kArgs); }
+const Graded& bug(const std::string& name) { return graded(name); }
 
 // Normalised in torus.vert only: interpolated unit vectors are shorter than
 // one, which only the coarse 12 x 6 grading scenes show (one per lit task).

@@ -15,14 +15,10 @@ namespace sheen {
 namespace {
 using namespace grade_test;
 
-const char* const kArgs = "--timeout 120";  // a loaded machine must not make a timeout
-
-// Graded into a folder of this test's own: ctest runs tests two at a time,
-// and another test may be grading the same submission (GradeBugs.*).
-const Graded& grading(const std::string& name) {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  return graded("rubric_" + test + "_" + name, kArgs, submissions() / name);
-}
+// One grading per submission for the whole run, shared with the other
+// suites' tests (grade_test_util.h); --timeout is CPU time, so the machine's
+// load cannot make one.
+const Graded& grading(const std::string& name) { return graded(name); }
 
 const Rubric& rubric() {
   static const Rubric r = load_rubric(default_rubric_file());
