@@ -60,3 +60,5 @@ set_tests_properties(stress/suite PROPERTIES LABELS stress ENVIRONMENT "LIBGL_AL
 
 # Hostile input, faults and load (docs/reliability.md).
 add_subdirectory(hostile)
+# The libFuzzer harnesses, built with clang in build/fuzz (tests/fuzz/).
+add_subdirectory(fuzz)

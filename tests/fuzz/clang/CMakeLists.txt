@@ -1,0 +1,68 @@
+# The libFuzzer harnesses (tests/fuzz/*.cpp), built with clang, AddressSanitizer
+# and UndefinedBehaviorSanitizer in a build tree of their own (build/fuzz),
+# because the main build uses g++ and no sanitizer. The main build configures
+# and builds this project (tests/fuzz/CMakeLists.txt, docs/reliability.md).
+# Each harness compiles only the library sources it exercises.
+cmake_minimum_required(VERSION 3.25)
+project(sheen_fuzzers LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT SHEEN_SOURCE_DIR)
+  message(FATAL_ERROR "SHEEN_SOURCE_DIR: the sheen checkout (set by tests/fuzz/CMakeLists.txt)")
+endif()
+set(harness ${SHEEN_SOURCE_DIR}/harness)
+set(fuzz ${SHEEN_SOURCE_DIR}/tests/fuzz)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(OpenEXR REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+# -O1 and frame pointers: readable sanitizer stacks at a fuzzing speed.
+# -fno-sanitize-recover: every undefined behaviour ends the run as a finding.
+set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+add_compile_options(-O1 -g -fno-omit-frame-pointer ${sanitizers}
+                    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_link_options(${sanitizers})
+add_compile_definitions(SHEEN_VERSION="fuzz" GLM_FORCE_CTOR_INIT)
+include_directories(${harness} ${fuzz})
+
+# stb_image compiled here from Debian's header (the code of libstb.so), so the
+# decoders are instrumented: coverage guides the fuzzer inside them and ASan
+# sees their reads. OpenEXR stays the system library: ASan still checks every
+# allocation it makes (malloc_limit_mb), but coverage stops at its boundary.
+add_library(sheen_stb STATIC ${fuzz}/stb_implementation.cpp)
+target_include_directories(sheen_stb PUBLIC ${STB_INCLUDE_DIRS})  # not libstb.so
+set_source_files_properties(${fuzz}/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS -w)  # third-party code
+
+add_library(sheen_fuzz_common STATIC ${fuzz}/scratch_dir.cpp ${fuzz}/split_input.cpp
+                                     ${fuzz}/finding.cpp)
+
+# The library sources, each compiled once for every fuzzer that needs it.
+add_library(sheen_image STATIC
+  ${harness}/image/image_io.cpp ${harness}/image/png_tga_io.cpp ${harness}/image/exr_io.cpp
+  ${harness}/image/image_buf.cpp ${harness}/util/atomic_file.cpp)
+target_link_libraries(sheen_image PUBLIC sheen_stb OpenEXR::OpenEXR fmt::fmt)
+add_library(sheen_scene STATIC ${harness}/scene/scene_file.cpp ${harness}/scene/materials.cpp)
+target_link_libraries(sheen_scene PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+add_library(sheen_compare STATIC
+  ${harness}/compare/compare.cpp ${harness}/compare/compare_json.cpp ${harness}/compare/compare_pictures.cpp
+  ${harness}/compare/parallel_rows.cpp ${harness}/compare/pixel_error.cpp)
+target_link_libraries(sheen_compare PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+add_library(sheen_leniency STATIC ${harness}/grade/leniency.cpp)
+add_library(sheen_diff STATIC ${harness}/cli/cmd_diff.cpp)
+
+# fuzz_NAME from tests/fuzz/fuzz_NAME.cpp, linked with what it exercises.
+function(add_fuzzer name)
+  add_executable(fuzz_${name} ${fuzz}/fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE sheen_fuzz_common ${ARGN})
+endfunction()
+
+add_fuzzer(scene_file sheen_scene)
+add_fuzzer(image sheen_image)
+add_fuzzer(leniency sheen_leniency)
+add_fuzzer(diff_command sheen_diff sheen_compare sheen_image sheen_scene)
