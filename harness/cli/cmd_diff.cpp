@@ -136,7 +136,7 @@ void add_tolerance_options(CLI::App& cmd, DiffOptions& o) {
                          ->check(CLI::Range(0.0, 255.0))
                          ->excludes(o.threshold_opt);
   o.deviation_opt = cmd.add_option("--deviation", o.deviation, "Tier-2 position search radius in pixels")
-                        ->check(CLI::Range(0, 64));
+                        ->check(CLI::Range(0, Tolerances::kMaxPositionDeviationPx));
   o.allow_opt = cmd.add_option("--allow-percent", o.allow_percent, "Percent of pixels allowed to fail")
                     ->check(CLI::Range(0.0, 100.0));
   o.cap_opt = cmd.add_option("--hard-cap", o.hard_cap, "No failing pixel's residual may exceed this")

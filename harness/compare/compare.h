@@ -71,7 +71,7 @@ struct CompareResult {
 // Throws SizeMismatch for unequal width/height, too few channels or a
 // mismatched envelope, Error(input) naming the pixel for a NaN or infinity in
 // the reference or a bad envelope value, and Error(usage) for channels < 1,
-// threads < 0 or negative tolerances.
+// threads < 0, negative tolerances or percentages over 100.
 CompareResult compare_images(const ImageF& reference, const ImageF& result,
                              const Tolerances& tol, int channels = 3, int threads = 0,
                              const ImageF* envelope = nullptr);

@@ -68,8 +68,12 @@ void check_tolerances(const Tolerances& tol) {
   require(tol.warn_threshold >= 0.0, "warn_threshold", "must be >= 0");
   require(tol.hard_cap >= 0.0, "hard_cap", "must be >= 0");
   require(tol.position_deviation_px >= 0, "position_deviation", "must be >= 0");
-  require(tol.allowed_failing_percent >= 0.0, "allowed_failing_percent", "must be >= 0");
-  require(tol.warn_failing_percent >= 0.0, "warn_failing_percent", "must be >= 0");
+  // Percentages: allowed_pixels converts percent% of the pixel count to an
+  // integer, which a larger value overflows.
+  require(tol.allowed_failing_percent >= 0.0 && tol.allowed_failing_percent <= 100.0, "allowed_failing_percent",
+          "must be in 0..100");
+  require(tol.warn_failing_percent >= 0.0 && tol.warn_failing_percent <= 100.0, "warn_failing_percent",
+          "must be in 0..100");
 }
 
 float channel_distance(const ImageF& a, int ax, int ay, const ImageF& b, int bx, int by,

@@ -40,8 +40,12 @@ struct Light {
 };
 
 // Per-pixel tolerances for the comparator (docs/tolerances.md). Values are in
-// [0,1] colour units.
+// [0,1] colour units; the percentages in [0, 100].
 struct Tolerances {
+  // Tier 2 costs (2d+1)^2 distances per failing pixel: d is bounded, as
+  // `sheen diff --deviation` is, so that no scene file makes a compare endless.
+  static constexpr int kMaxPositionDeviationPx = 64;
+
   double threshold = 4.0 / 255.0;      // tier 1: per-channel absolute difference
   int position_deviation_px = 1;       // tier 2: search radius d
   double allowed_failing_percent = 0.1;  // of all pixels, after tier 2

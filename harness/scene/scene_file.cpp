@@ -30,10 +30,16 @@ constexpr std::string_view kLightColorNames[] = {"White", "Yellow white", "Brigh
 constexpr double kOrthonormalTolerance = 1e-6;
 constexpr int kMaxImageSize = 16384;
 
+// JSON text for messages: bytes that are not UTF-8 (a document built in
+// code may hold them) become U+FFFD instead of making dump() throw.
+std::string dump_for_message(const json& value) {
+  return value.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 // A value for messages: scalars with their text (shortened), containers by type.
 std::string describe(const json& value) {
   if (value.is_object() || value.is_array() || value.is_null()) return value.type_name();
-  std::string text = value.dump();
+  std::string text = dump_for_message(value);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   const char* type = value.is_number_integer() ? "integer" : value.type_name();
   return fmt::format("{} {}", type, text);
@@ -97,6 +103,11 @@ class Field {
     if (v < 0.0) fail(fmt::format("{} is negative; expected >= 0", v));
     return v;
   }
+  double percent() const {
+    const double v = non_negative();
+    if (v > 100.0) fail(fmt::format("{} is over 100; expected a percentage", v));
+    return v;
+  }
   double positive() const {
     const double v = number();
     if (!(v > 0.0)) fail(fmt::format("{} is not > 0", v));
@@ -105,7 +116,7 @@ class Field {
   int integer(int lo, int hi) const {
     if (!value().is_number_integer()) fail_type("an integer");
     const double v = value().get<double>();  // exact inside any int range
-    if (v < lo || v > hi) fail(fmt::format("{} is outside {}..{}", value().dump(), lo, hi));
+    if (v < lo || v > hi) fail(fmt::format("{} is outside {}..{}", dump_for_message(value()), lo, hi));
     return static_cast<int>(v);
   }
   bool boolean() const {
@@ -346,11 +357,12 @@ void read_tolerances(const Field& f, Tolerances& t) {
   f.expect_keys({"threshold", "position_deviation", "allowed_failing_percent", "hard_cap", "warn_threshold",
                  "warn_failing_percent"});
   if (auto v = f.get("threshold")) t.threshold = v->non_negative();
-  if (auto v = f.get("position_deviation")) t.position_deviation_px = v->integer(0, kMaxImageSize);
-  if (auto v = f.get("allowed_failing_percent")) t.allowed_failing_percent = v->non_negative();
+  if (auto v = f.get("position_deviation"))
+    t.position_deviation_px = v->integer(0, Tolerances::kMaxPositionDeviationPx);
+  if (auto v = f.get("allowed_failing_percent")) t.allowed_failing_percent = v->percent();
   if (auto v = f.get("hard_cap")) t.hard_cap = v->non_negative();
   if (auto v = f.get("warn_threshold")) t.warn_threshold = v->non_negative();
-  if (auto v = f.get("warn_failing_percent")) t.warn_failing_percent = v->non_negative();
+  if (auto v = f.get("warn_failing_percent")) t.warn_failing_percent = v->percent();
 }
 
 void read_sections(const Field& root, Scene& s) {
@@ -422,9 +434,23 @@ void apply_overrides(json& document, const std::vector<SceneOverride>& overrides
   for (const SceneOverride& o : overrides) apply_override(document, o);
 }
 
+// JSON text is UTF-8 (RFC 8259, section 8.1): a scene file that is not fails
+// to parse, and an override may not bring such bytes into the document (they
+// would make every later JSON output of the scene throw).
+bool is_utf8(const std::string& text) {
+  try {
+    (void)json(text).dump();
+    return true;
+  } catch (const json::type_error&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 SceneOverride parse_override(const std::string& text) {
+  if (!is_utf8(text))
+    throw Error(ExitCode::usage, fmt::format("--set {}: not valid UTF-8", dump_for_message(json(text))));
   const std::size_t eq = text.find('=');
   const std::string key_path = text.substr(0, eq);
   bool empty_key = key_path.empty();

@@ -2,7 +2,12 @@
 """Writes the seed corpora of the fuzzers (tests/fuzz/corpus/TARGET/): tiny
 inputs made here, one per feature each reader or parser has, so that a short
 run starts from every path. Run from anywhere; the files are committed, so
-this runs only when a seed is added. Scene seeds are copies of scenes/."""
+this runs only when a seed is added. Scene seeds are copies of scenes/.
+
+regress_* seeds are inputs that broke a promise (docs/reliability.md,
+"How each promise is tested"), kept so that every ctest run replays them;
+regress_exr_opaque_attribute_1600mb.exr is the fuzzer's own find, committed
+as it came."""
 import os
 import shutil
 import struct
@@ -96,6 +101,8 @@ def image_seeds():
     write("image", "half_rgb_1x1.exr", exr(1, 1, "RGB", 1, 0.5))
     write("image", "float_y_2x2.exr", exr(2, 2, "Y", 2, 0.25))
     write("image", "zips_half_rgba_8x2.exr", exr(8, 2, "RGBA", 1, 1.0, compression=2))
+    # 23 bytes whose header says 20000 x 20000 x 4: stb allocates 1.6 GB.
+    write("image", "regress_tga_header_20000x20000.tga", tga(10, 20000, 20000, 32, b"\xff\x00\x00\x00\xff"))
 
 
 def scene_seeds():
@@ -107,6 +114,7 @@ def scene_seeds():
           '  "light": {"color": "Red"} }\n'
           '\0image.msaa_samples=4\0light.color="Blue"\0tolerance.threshold=0.5\0camera=null')
     write("scene_file", "empty_object.json", "{}")
+    write("scene_file", "regress_override_not_utf8.json", b"{}\0camera=a\x93b")  # not UTF-8: exit 70
 
 
 def leniency_seeds():
@@ -129,6 +137,13 @@ def leniency_seeds():
           "\x000:3(12): error: initializer of type vec4 cannot be assigned to variable of type vec3\n")
 
 
+def leniency_regressions():
+    # A written varying, 30000 spaces, its assignment: std::regex recursion
+    # overflows the stack (issue 14, class 7).
+    write("leniency", "regress_written_varying_30000_spaces.txt",
+          "varying vec3 n;\nvoid main()\n{\n  n" + " " * 30000 + "= vec3(1.0);\n  gl_FragColor = vec4(n, 1.0);\n}\n")
+
+
 def diff_seeds():
     q = "\x03\x02\x02" + "ABCDEFGHIJKL"
     r = "\x03\x02\x02" + "ABCDEFGHIJKM"
@@ -144,10 +159,15 @@ def diff_seeds():
           "\n".join(["\x04\x04\x00" + "\x10\x20\xf8\x40", "\x04\x04\x00" + "\x11\x22\xf9\x44", scene,
                      "q.exr", "r.exr", "--envelope", "q.png", "--threshold", "0.001"]))
     write("diff_command", "size_mismatch.txt", "\n".join(["\x01\x01\x02", "\x02\x01\x02", "", "q.png", "r.png"]))
+    # allowed_failing_percent 1e300: percent% of the pixels overflowed int64.
+    write("diff_command", "regress_scene_percent_1e300.txt",
+          "\n".join(["\x03\x02\x02ABCDEF", "\x03\x02\x02ABCDEG", '{"tolerance": {"allowed_failing_percent": 1e300}}',
+                     "q.exr", "r.exr", "--scene", "s.json"]))
 
 
 if __name__ == "__main__":
     image_seeds()
     scene_seeds()
     leniency_seeds()
+    leniency_regressions()
     diff_seeds()

@@ -166,6 +166,28 @@ TEST(Compare, TooFewChannelsThrowsSizeMismatch) {
   EXPECT_EQ(compare_images(flat(4, 4, 0.5f, 2), flat(4, 4, 0.5f, 2), Tolerances{}, 1).verdict, Verdict::pass);
 }
 
+// Found by tests/fuzz/fuzz_diff_command: a scene's allowed_failing_percent of
+// 1e300 overflowed the conversion of percent% of the pixels to an integer.
+TEST(Compare, PercentagesOver100AreUsageErrors) {
+  for (double percent : {100.5, 1e300}) {
+    Tolerances allowed, warn;
+    allowed.allowed_failing_percent = percent;
+    warn.warn_failing_percent = percent;
+    for (const Tolerances& tol : {allowed, warn}) {
+      try {
+        compare_images(flat(4, 4, 0.5f), flat(4, 4, 0.5f), tol);
+        FAIL() << "no exception for " << percent;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::usage);
+        EXPECT_NE(std::string(e.what()).find("must be in 0..100"), std::string::npos) << e.what();
+      }
+    }
+  }
+  Tolerances full;
+  full.allowed_failing_percent = 100.0;
+  EXPECT_EQ(compare_images(flat(4, 4, 0.5f), flat(4, 4, 0.0f), full).pixels_allowed, 16);
+}
+
 TEST(Compare, NanInResultFailsAndIsLocated) {
   const ImageF ref = flat(20, 10, 0.5f);
   ImageF res = ref;

@@ -230,7 +230,10 @@ const BadCase kBadCases[] = {
     {R"({"image": {"format": "jpg"}})", "image.format", "expected png or exr"},
     {R"({"tolerance": {"threshold": -0.01}})", "tolerance.threshold", "negative"},
     {R"({"tolerance": {"position_deviation": -1}})", "tolerance.position_deviation", "outside 0.."},
+    {R"({"tolerance": {"position_deviation": 65}})", "tolerance.position_deviation", "outside 0..64"},
     {R"({"tolerance": {"allowed_failing_percent": -1}})", "tolerance.allowed_failing_percent", "negative"},
+    {R"({"tolerance": {"allowed_failing_percent": 1e300}})", "tolerance.allowed_failing_percent", "over 100"},
+    {R"({"tolerance": {"warn_failing_percent": 100.5}})", "tolerance.warn_failing_percent", "over 100"},
     {R"({"tolerance": {"hard_cap": -1}})", "tolerance.hard_cap", "negative"},
     {R"({"tolerance": {"warn_threshold": -1}})", "tolerance.warn_threshold", "negative"},
     {R"({"tolerance": {"warn_failing_percent": -1}})", "tolerance.warn_failing_percent", "negative"},
@@ -325,6 +328,18 @@ TEST(SceneFile, OverrideErrorsNameTheKey) {
   EXPECT_NE(std::string(e.what()).find("camera.zoom: unknown key"), std::string::npos) << e.what();
   e = thrown_by([] { default_scene({parse_override("light.color=Purple")}); });
   EXPECT_NE(std::string(e.what()).find("light.color: unknown light colour 'Purple'"), std::string::npos);
+}
+
+// Found by tests/fuzz/fuzz_scene_file: an override's bytes that are not UTF-8
+// became a JSON string whose dump() in the error message threw (exit 70).
+TEST(SceneFile, OverridesThatAreNotUtf8AreUsageErrors) {
+  const Error e = thrown_by([] { parse_override("camera=a\x93" "b"); });
+  EXPECT_EQ(e.code(), ExitCode::usage);
+  EXPECT_STREQ(e.what(), "--set \"camera=a\xEF\xBF\xBD" "b\": not valid UTF-8");
+  json document = {{"camera", "a\x93" "b"}};  // built in code: the parser never sees it
+  const Error wrong_type = thrown_by([&] { scene_from_json(document, "bytes.json"); });
+  EXPECT_EQ(wrong_type.code(), ExitCode::input);
+  EXPECT_STREQ(wrong_type.what(), "bytes.json: camera: expected an object, got string \"a\xEF\xBF\xBD" "b\"");
 }
 
 TEST(SceneFile, ParseOverrideSplitsAtTheFirstEquals) {
