@@ -42,18 +42,25 @@ set_source_files_properties(${fuzz}/stb_implementation.cpp PROPERTIES COMPILE_OP
 add_library(sheen_fuzz_common STATIC ${fuzz}/scratch_dir.cpp ${fuzz}/split_input.cpp
                                      ${fuzz}/finding.cpp)
 
-# The library sources, each compiled once for every fuzzer that needs it.
-add_library(sheen_image STATIC
-  ${harness}/image/image_io.cpp ${harness}/image/png_tga_io.cpp ${harness}/image/exr_io.cpp
-  ${harness}/image/image_buf.cpp ${harness}/util/atomic_file.cpp)
-target_link_libraries(sheen_image PUBLIC sheen_stb OpenEXR::OpenEXR fmt::fmt)
-add_library(sheen_scene STATIC ${harness}/scene/scene_file.cpp ${harness}/scene/materials.cpp)
-target_link_libraries(sheen_scene PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
-add_library(sheen_compare STATIC
-  ${harness}/compare/compare.cpp ${harness}/compare/compare_json.cpp ${harness}/compare/compare_pictures.cpp
-  ${harness}/compare/parallel_rows.cpp ${harness}/compare/pixel_error.cpp)
-target_link_libraries(sheen_compare PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
-add_library(sheen_leniency STATIC ${harness}/grade/leniency.cpp)
+# The library's modules a fuzzer needs, each a static library of the module's
+# sources (globbed, so that a file added to a module is compiled here too); the
+# linker takes from them only the objects a fuzzer calls into.
+function(add_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${ARGN})
+  add_library(sheen_${name} STATIC ${sources})
+endfunction()
+add_module(util ${harness}/util/*.cpp)
+set_source_files_properties(${harness}/util/source_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS SHEEN_SOURCE_DIR="${SHEEN_SOURCE_DIR}")
+add_module(image ${harness}/image/*.cpp)
+add_module(scene ${harness}/scene/*.cpp)
+add_module(compare ${harness}/compare/*.cpp)
+add_module(grade ${harness}/grade/*.cpp)
+target_link_libraries(sheen_util PUBLIC fmt::fmt Threads::Threads)
+target_link_libraries(sheen_image PUBLIC sheen_util sheen_stb OpenEXR::OpenEXR)
+target_link_libraries(sheen_scene PUBLIC sheen_util nlohmann_json::nlohmann_json)
+target_link_libraries(sheen_compare PUBLIC sheen_util nlohmann_json::nlohmann_json)
+target_link_libraries(sheen_grade PUBLIC sheen_util)
 add_library(sheen_diff STATIC ${harness}/cli/cmd_diff.cpp)
 
 # fuzz_NAME from tests/fuzz/fuzz_NAME.cpp, linked with what it exercises.
@@ -64,5 +71,5 @@ endfunction()
 
 add_fuzzer(scene_file sheen_scene)
 add_fuzzer(image sheen_image)
-add_fuzzer(leniency sheen_leniency)
+add_fuzzer(leniency sheen_grade)
 add_fuzzer(diff_command sheen_diff sheen_compare sheen_image sheen_scene)
