@@ -1,6 +1,9 @@
 // PNG, JPEG and TGA through stb_image / stb_image_write (their
 // implementations live in Debian's libstb.so; never define STB_*_IMPLEMENTATION).
+#include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -9,6 +12,7 @@
 
 #include "image/image_io.h"
 #include "image/image_io_detail.h"
+#include "image/tga_data.h"
 
 namespace sheen {
 namespace {
@@ -36,6 +40,13 @@ void write_encoded(const std::filesystem::path& file, const Image8& image, Encod
   image_detail::write_bytes_atomic(file, bytes);
 }
 
+// The whole file: stb decodes from memory what tga_data_missing checked.
+Bytes read_file_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) image_detail::throw_read_error(file, std::strerror(errno));
+  return Bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 }  // namespace
 
 Image8 read_image8(const std::filesystem::path& file, int channels) {
@@ -43,13 +54,16 @@ Image8 read_image8(const std::filesystem::path& file, int channels) {
     image_detail::throw_read_error(file, "asked for " + std::to_string(channels) + " channels");
   }
   image_detail::require_regular_file(file);
+  const Bytes bytes = read_file_bytes(file);
+  if (auto missing = image_detail::tga_data_missing(bytes.data(), bytes.size()))
+    image_detail::throw_read_error(file, *missing);
   int w = 0;
   int h = 0;
   int file_channels = 0;
   // stb_image returns the picture's top row first for every format, TGA of
   // either origin included, as long as flip-on-load stays off (its default).
-  std::unique_ptr<unsigned char, StbFree> data(
-      stbi_load(file.c_str(), &w, &h, &file_channels, channels));
+  std::unique_ptr<unsigned char, StbFree> data(stbi_load_from_memory(
+      bytes.data(), static_cast<int>(bytes.size()), &w, &h, &file_channels, channels));
   if (!data) image_detail::throw_read_error(file, stbi_failure_reason());
   if (w <= 0 || h <= 0) image_detail::throw_read_error(file, "zero size");
   Image8 image(w, h, channels == 0 ? file_channels : channels);

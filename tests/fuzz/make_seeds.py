@@ -6,8 +6,8 @@ this runs only when a seed is added. Scene seeds are copies of scenes/.
 
 regress_* seeds are inputs that broke a promise (docs/reliability.md,
 "How each promise is tested"), kept so that every ctest run replays them;
-regress_exr_opaque_attribute_1600mb.exr is the fuzzer's own find, committed
-as it came."""
+regress_exr_opaque_attribute_1600mb.exr and regress_png_idat_length_1390mb.png
+are the fuzzer's own finds, committed as they came."""
 import os
 import shutil
 import struct
@@ -101,7 +101,7 @@ def image_seeds():
     write("image", "half_rgb_1x1.exr", exr(1, 1, "RGB", 1, 0.5))
     write("image", "float_y_2x2.exr", exr(2, 2, "Y", 2, 0.25))
     write("image", "zips_half_rgba_8x2.exr", exr(8, 2, "RGBA", 1, 1.0, compression=2))
-    # 23 bytes whose header says 20000 x 20000 x 4: stb allocates 1.6 GB.
+    # 23 bytes whose header says 20000 x 20000 x 4: stb allocated 1.6 GB (tga_data.h).
     write("image", "regress_tga_header_20000x20000.tga", tga(10, 20000, 20000, 32, b"\xff\x00\x00\x00\xff"))
 
 

@@ -238,6 +238,27 @@ void check_grey_mapped(bool rle) {
 TEST(ImageIo, TgaColourMappedRleGreyPalette) { check_grey_mapped(true); }
 TEST(ImageIo, TgaColourMappedUncompressedGreyPalette) { check_grey_mapped(false); }
 
+// Found by tests/fuzz/fuzz_image: stb_image reads missing TGA bytes as zeros,
+// so a truncated TGA loaded, and 24 bytes claiming 8192 x 4096 were decoded.
+TEST(ImageIo, TruncatedTgaIsRefusedNamingTheFile) {
+  fs::path dir = fresh_dir("tga_truncated");
+  const Image8 picture = pattern8(16, 8, 4);
+  const Image8 grey = pattern8(16, 8, 1);
+  for (Bytes file : {true_colour_tga(picture, false, false), true_colour_tga(picture, true, false),
+                     grey_mapped_tga(grey, false), grey_mapped_tga(grey, true)}) {
+    file.resize(file.size() - 1);
+    save_bytes(dir / "cut.tga", file);
+    try {
+      read_image8(dir / "cut.tga");
+      FAIL() << "a truncated TGA was read";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::input);
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind((dir / "cut.tga").string() + ": cannot read image: truncated", 0), 0u) << message;
+    }
+  }
+}
+
 TEST(ImageIo, NonPowerOfTwoSizesRoundTripThroughPngAndTga) {
   fs::path dir = fresh_dir("npot");
   for (int size : {129, 200, 257}) {
