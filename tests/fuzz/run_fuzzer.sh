@@ -12,6 +12,8 @@ if [ ! -x "$fuzzer" ]; then
   echo "FAIL: $fuzzer was not built${why_not_built:+: $why_not_built}" >&2
   exit 1
 fi
+# WORK/tmp holds the harnesses' scratch folders; a crashed run leaves its own.
+rm -rf "$work/tmp"
 mkdir -p "$work/corpus" "$work/artifacts" "$work/tmp"
 # Absolute paths: fuzz_diff_command works in its scratch folder.
 seeds=$(realpath "$seeds") work=$(realpath "$work")
