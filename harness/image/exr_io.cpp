@@ -17,6 +17,7 @@
 
 #include "image/image_io.h"
 #include "image/image_io_detail.h"
+#include "image/length_fields.h"
 #include "util/input_limits.h"
 #include "util/error.h"
 
@@ -118,6 +119,9 @@ Imf::FrameBuffer interleaved_slices(const std::vector<std::string>& names, const
 
 ImageF read_exr_file(const std::filesystem::path& file, const std::string& bytes) {
   limit_openexr_sizes();
+  if (auto overrun = image_detail::exr_attribute_overrun(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                         bytes.size()))
+    image_detail::throw_read_error(file, *overrun);
   MemoryInStream stream(file.c_str(), bytes);
   Imf::InputFile in(stream);
   const Imf::Header& header = in.header();

@@ -12,6 +12,8 @@
 
 #include "image/image_io.h"
 #include "image/image_io_detail.h"
+#include "image/length_fields.h"
+#include "image/tga_data.h"
 #include "util/input_limits.h"
 
 namespace sheen {
@@ -66,6 +68,12 @@ Image8 read_image8(const std::filesystem::path& file, int channels) {
   if (stbi_info_from_memory(data_in, size, &w, &h, &file_channels) == 0)
     image_detail::throw_read_error(file, stb_reason());
   image_detail::require_image_size(file, w, h);
+  // Then what the pixel data's length fields promise (stb would read or
+  // allocate it first).
+  if (auto missing = image_detail::tga_data_missing(data_in, bytes.size()))
+    image_detail::throw_read_error(file, *missing);
+  if (auto overrun = image_detail::png_chunk_overrun(data_in, bytes.size()))
+    image_detail::throw_read_error(file, *overrun);
   // stb_image returns the picture's top row first for every format, TGA of
   // either origin included, as long as flip-on-load stays off (its default).
   std::unique_ptr<unsigned char, StbFree> data(
