@@ -1,5 +1,6 @@
 // sheen: headless GLSL shader regression harness and grader.
 #include <cstdio>
+#include <filesystem>
 #include <new>
 
 #include <CLI/CLI.hpp>
@@ -36,6 +37,12 @@ int main(int argc, char** argv) {
   } catch (const sheen::Error& e) {
     std::fprintf(stderr, "sheen: %s\n", e.what());
     return static_cast<int>(e.code());
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system refuses where sheen looks it up (a name too long, a
+    // loop of links, a folder it may not search): writes report their own
+    // errors (exit 7), so what is left is a path given as input.
+    std::fprintf(stderr, "sheen: %s: %s\n", e.path1().c_str(), e.code().message().c_str());
+    return static_cast<int>(sheen::ExitCode::input);
   } catch (const std::bad_alloc&) {
     // Every input is checked against its limit first (util/input_limits.h),
     // so this is a memory limit (ulimit -v, a cgroup) below what they need.

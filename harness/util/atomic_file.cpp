@@ -27,8 +27,10 @@ bool all_digits(std::string_view text) {
 void write_via_temporary(const fs::path& target, const std::function<void(const fs::path& tmp)>& write) {
   static std::atomic<unsigned> counter{0};
   fs::path dir = target.parent_path();
-  if (!dir.empty() && !fs::is_directory(dir)) {
-    throw Error(ExitCode::output, target.string() + ": directory " + dir.string() + " does not exist");
+  std::error_code ec;  // a name too long to look up (ENAMETOOLONG) is an output error too
+  if (!dir.empty() && !fs::is_directory(dir, ec)) {
+    throw Error(ExitCode::output, target.string() + ": directory " + dir.string() +
+                                      (ec ? " cannot be used: " + ec.message() : " does not exist"));
   }
   // A hidden name beside the target (same file system, so rename is atomic);
   // the writers (stb, OpenEXR) do not go by the extension.
@@ -40,7 +42,6 @@ void write_via_temporary(const fs::path& target, const std::function<void(const 
     fs::remove(tmp, ignored);
     throw;
   }
-  std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp, ec);

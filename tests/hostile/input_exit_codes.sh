@@ -36,6 +36,13 @@ one_line
 expect_exit 4 "$SHEEN" diff "$WORK/out/00_red.png" "$WORK/out/00_red.png" --mask "$WORK/$long/mask.png"
 expect_output "File name too long"
 one_line
+# A folder given as input whose name is too long to look up: exit 3, not 70;
+# and an output folder of such a name for check: exit 7 (after its driver line).
+expect_exit 3 "$SHEEN" golden "$SHEEN_SOURCE/scenes/tasks/00_red.json" --golden "$WORK/$long"
+expect_output "File name too long"
+one_line
+expect_exit 7 "$SHEEN" check "$SHEEN_SOURCE/scenes/tasks/00_red.json" --out "$WORK/$long"
+expect_output "^sheen: .*File name too long"
 
 # 8192 x 4096 on the CPU needs about 1.2 GB; 400 MB is enough to start.
 expect_exit 8 bash -c 'ulimit -v 409600 && exec "$@"' - "$SHEEN" render --renderer cpu \
