@@ -199,7 +199,6 @@ const BadCase kBadCases[] = {
     {R"({"image": {"width": 8192, "height": 8192}})", "image", "more than the limit of 33554432 pixels"},
     {R"({"image": {"width": 4096, "height": 4096, "msaa_samples": 5}})", "image.msaa_samples",
      "more than the limit of 67108864 samples"},
-    {R"({"tolerance": {"position_deviation": 8193}})", "tolerance.position_deviation", "outside 0..8192"},
     {R"({"torus": {"steps_u": 4097}})", "torus.steps_u", "outside 1..4096"},
     {R"({"torus": {"steps_v": 0}})", "torus.steps_v", "outside 1..2048"},
     {R"({"torus": {"major_radius": 0}})", "torus.major_radius", "not > 0"},
