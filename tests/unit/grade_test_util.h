@@ -23,6 +23,7 @@
 
 #include "golden_test_util.h"
 #include "grade/grade_result.h"
+#include "grade/grade_run.h"
 #include "grade/submission_files.h"
 #include "test_paths.h"
 
@@ -102,6 +103,20 @@ inline const Graded& graded(const std::string& name, const std::string& args = "
   if (fs::exists(work / "result.json")) g.doc = nlohmann::json::parse(golden_test::read_file(work / "result.json"));
   if (lock >= 0) ::close(lock);
   return cache[key] = g;
+}
+
+// Options that grade the reference solutions into DIR/out with a fake
+// `sheen grade-task`: a shell script running `script`, for the tests of how
+// the parent reads a child that misbehaves.
+inline GradeOptions fake_child_options(const fs::path& dir, const std::string& script) {
+  const fs::path fake = dir / "fake.sh";
+  golden_test::write_file(fake, "#!/bin/sh\n" + script + "\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  GradeOptions o;
+  o.dir = fs::path(SHEEN_SOURCE_DIR) / "glsl";
+  o.out = (dir / "out").string();
+  o.self = fake;
+  return o;
 }
 
 using Statuses = std::array<const char*, kTaskCount>;

@@ -163,13 +163,7 @@ TEST(GradeChild, MemoryCpuAndCoreLimitsApply) {
 // A fake `sheen grade-task` that misbehaves: the parent maps it to crash.
 nlohmann::json grade_with_fake_child(const std::string& name, const std::string& script) {
   const fs::path dir = tmp_dir(name);
-  const fs::path fake = dir / "fake.sh";
-  write_file(fake, "#!/bin/sh\n" + script + "\n");
-  fs::permissions(fake, fs::perms::owner_all);
-  GradeOptions o;
-  o.dir = fs::path(SHEEN_SOURCE_DIR) / "glsl";
-  o.out = (dir / "out").string();
-  o.self = fake;
+  const GradeOptions o = fake_child_options(dir, script);
   std::ostringstream out;
   EXPECT_EQ(run_grade(o, out), 1);
   return nlohmann::json::parse(read_file(dir / "out/grade.json"));

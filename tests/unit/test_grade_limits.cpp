@@ -23,7 +23,6 @@
 
 namespace sheen {
 namespace {
-using golden_test::write_file;
 using grade_test::tmp_dir;
 namespace fs = std::filesystem;
 
@@ -129,15 +128,9 @@ TEST(GradeFailure, ScoreFilesAreRemovedUnlessKept) {
 void expect_grader_failure(const std::string& name, const std::string& script, ExitCode code,
                            const std::string& message) {
   const fs::path dir = tmp_dir(name);
-  const fs::path fake = dir / "fake.sh";
-  write_file(fake, "#!/bin/sh\n" + script + "\n");
-  fs::permissions(fake, fs::perms::owner_all);
-  GradeOptions o;
-  o.dir = fs::path(SHEEN_SOURCE_DIR) / "glsl";
-  o.out = (dir / "out").string();
+  GradeOptions o = grade_test::fake_child_options(dir, script);
   o.json_file = (dir / "result.json").string();
   o.gradescope_file = (dir / "results.json").string();
-  o.self = fake;
   std::ostringstream out;
   try {
     run_grade(o, out);
