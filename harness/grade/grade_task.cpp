@@ -207,7 +207,6 @@ void judge_scenes(TaskContext& ctx, TaskGrade& grade) {
   if (ctx.loop_capped) {
     // It would hang the course's GPU: no result, as if the time ran out.
     grade.status = TaskStatus::timeout;
-    grade.score = 0.0;
     grade.reason = loop_reason();
     return;
   }
