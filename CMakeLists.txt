@@ -68,7 +68,10 @@ if(SHEEN_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release")
   endif()
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(SheenDataMarker)
 add_subdirectory(harness)
+include(SheenInstall)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -13,11 +13,10 @@ target_link_libraries(sheen_core PUBLIC
   PkgConfig::EGL PkgConfig::OPENGL PkgConfig::GLEW PkgConfig::STB
   OpenEXR::OpenEXR fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 
-# The source path on one file only (util/source_dir.h).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/source_dir.cpp PROPERTIES
-  COMPILE_DEFINITIONS SHEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB SHEEN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(sheen ${SHEEN_CLI_SOURCES})
 target_link_libraries(sheen PRIVATE sheen_core)
 set_target_properties(sheen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# How sheen (and sheen_bench, in the same folder) finds the data in the build tree.
+sheen_write_data_marker(${PROJECT_BINARY_DIR})

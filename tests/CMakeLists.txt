@@ -8,8 +8,9 @@ add_executable(sheen_tests ${SHEEN_TEST_SOURCES})
 target_link_libraries(sheen_tests PRIVATE sheen_core GTest::gtest GTest::gtest_main)
 # The paths on one file's compile line only (unit/test_paths.h).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/test_paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SHEEN_TEST_TMP_PATH=\"${CMAKE_CURRENT_BINARY_DIR}/tmp\";SHEEN_BINARY_PATH=\"$<TARGET_FILE:sheen>\"")
+  "SHEEN_SOURCE_TREE_PATH=\"${PROJECT_SOURCE_DIR}\";SHEEN_TEST_TMP_PATH=\"${CMAKE_CURRENT_BINARY_DIR}/tmp\";SHEEN_BINARY_PATH=\"$<TARGET_FILE:sheen>\"")
 add_dependencies(sheen_tests sheen)
+sheen_write_data_marker(${CMAKE_CURRENT_BINARY_DIR})  # sheen_tests finds the data as sheen does
 # Gradings of committed submissions are shared between test processes
 # (unit/grade_test_util.h) within one ctest run: the fixture empties them first.
 add_test(NAME gradings/clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/tmp/gradings)

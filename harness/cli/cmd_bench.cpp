@@ -15,7 +15,7 @@
 #include "cli/commands.h"
 #include "cli/render_job.h"
 #include "golden/golden_paths.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen::cli {
 namespace {
@@ -46,7 +46,7 @@ ImageSize parse_size(const std::string& text) {
 }
 
 SweepSpec sweep_spec(const BenchOptions& o) {
-  const fs::path tasks = fs::path(kSourceDir) / "scenes/tasks";
+  const fs::path tasks = data_path("scenes/tasks");
   SweepSpec spec = o.quick ? quick_sweep(tasks) : full_sweep(tasks);
   if (!o.scenes.empty()) spec.tasks.assign(o.scenes.begin(), o.scenes.end());
   if (!o.sizes.empty()) spec.sizes.clear();

@@ -111,7 +111,7 @@ void print_outcome(const CheckOptions& o, const std::vector<SceneCheck>& checks,
 }
 
 int run_check(const CheckOptions& o, std::ostream& out) {
-  const auto files = collect_scene_files(o.scenes, o.roots.scenes);
+  const auto files = collect_golden_scene_files(o.scenes, o.roots);
   AssetLibrary assets(asset_options(o.job));
   GlRendererOptions gl_options;
   gl_options.reuse = !o.job.no_cache;

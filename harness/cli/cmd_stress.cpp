@@ -11,7 +11,7 @@
 #include "golden/check_report.h"
 #include "golden/golden_paths.h"
 #include "stress/stress_report.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen::cli {
 namespace {
@@ -24,7 +24,7 @@ struct StressOptions {
 };
 
 std::vector<fs::path> stress_files(const StressOptions& o) {
-  const fs::path suite = fs::path(kSourceDir) / "scenes" / "stress";
+  const fs::path suite = data_path("scenes/stress");
   return collect_scene_files(o.scenes.empty() ? std::vector<std::string>{suite.string()} : o.scenes, suite);
 }
 

@@ -12,14 +12,14 @@
 #include "assets/asset_library.h"
 #include "gl/gl_renderer.h"
 #include "scene/scene_file.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen::cli {
 
 struct RenderJobOptions {
   std::vector<std::string> scene_files;
   std::string output = "out";
-  std::string glsl_dir = std::string(kSourceDir) + "/glsl";
+  std::string glsl_dir = data_path("glsl").string();
   std::string vertex_file;    // --vert: overrides the scene's vertex shader
   std::string fragment_file;  // --frag: overrides the scene's fragment shader
   std::vector<std::string> overrides;  // --set key.path=value

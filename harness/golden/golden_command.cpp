@@ -78,7 +78,7 @@ int run_golden(const GoldenOptions& options, std::ostream& out) {
   AssetLibrary assets;
   WorkerPool pool(hardware_threads() - 1);  // four renders a scene
   int failed = 0;
-  for (const auto& file : collect_scene_files(options.scenes, options.roots.scenes)) {
+  for (const auto& file : collect_golden_scene_files(options.scenes, options.roots)) {
     const Fresh f = render_fresh(file, options.roots, assets, pool);
     const bool ok = options.verify ? verify_one(f, out) : store_one(f, options.update, out);
     failed += ok ? 0 : 1;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "util/data_dir.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -18,6 +19,7 @@ fs::path relative_below(const fs::path& p, const fs::path& root) {
 }
 
 std::vector<fs::path> json_files_below(const fs::path& dir) {
+  require_data_found(dir);
   if (!fs::is_directory(dir)) throw Error(ExitCode::input, dir.string() + ": no such scenes folder");
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
@@ -36,6 +38,17 @@ std::vector<fs::path> default_scene_files(const fs::path& scenes_root) {
   return files;
 }
 
+// A scene argument as found: as given, or, for a relative path that names
+// nothing in the working directory, the same path in the data folder (so
+// `sheen check scenes/tasks/00_red.json` works from anywhere).
+fs::path resolve_scene_argument(const std::string& arg) {
+  require_data_found(arg);
+  if (fs::exists(arg)) return arg;
+  const fs::path in_data = data_dir().dir / arg;
+  if (fs::path(arg).is_relative() && !data_dir().dir.empty() && fs::exists(in_data)) return in_data;
+  throw Error(ExitCode::input, arg + ": no such scene file or folder");
+}
+
 }  // namespace
 
 GoldenPaths golden_files(const fs::path& root, const std::string& relative, OutputFormat format) {
@@ -52,6 +65,8 @@ GoldenPaths golden_files(const fs::path& root, const std::string& relative, Outp
 }
 
 GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const GoldenRoots& roots) {
+  require_data_found(roots.scenes);
+  require_data_found(roots.golden);
   const fs::path relative = relative_below(scene_file, roots.scenes);
   if (relative.empty())
     throw Error(ExitCode::input, scene_file.string() + ": not under the scenes root " + roots.scenes.string() +
@@ -66,15 +81,26 @@ GoldenPaths golden_paths(const fs::path& scene_file, OutputFormat format, const 
 std::vector<fs::path> collect_scene_files(const std::vector<std::string>& args, const fs::path& scenes_root) {
   if (args.empty()) return default_scene_files(scenes_root);
   std::vector<fs::path> files;
-  for (const auto& arg : args) {
+  for (const auto& given : args) {
+    const fs::path arg = resolve_scene_argument(given);
     if (fs::is_directory(arg)) {
       const auto below = json_files_below(arg);
       files.insert(files.end(), below.begin(), below.end());
-    } else if (fs::exists(arg)) {
-      files.emplace_back(arg);
     } else {
-      throw Error(ExitCode::input, arg + ": no such scene file or folder");
+      files.push_back(arg);
     }
+  }
+  return files;
+}
+
+std::vector<fs::path> collect_golden_scene_files(const std::vector<std::string>& args, const GoldenRoots& roots) {
+  require_data_found(roots.scenes);
+  require_data_found(roots.golden);
+  std::vector<fs::path> files = collect_scene_files(args, roots.scenes);
+  for (const auto& file : files) {
+    if (relative_below(file, roots.scenes).empty())
+      throw Error(ExitCode::usage, file.string() + ": not under the scenes root " + roots.scenes.string() +
+                                       " (give a scene below it, or --scenes-root)");
   }
   return files;
 }

@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "scene/scene.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen {
 
 struct GoldenRoots {
-  std::filesystem::path scenes = std::filesystem::path(kSourceDir) / "scenes";
-  std::filesystem::path golden = std::filesystem::path(kSourceDir) / "golden";
+  std::filesystem::path scenes = data_path("scenes");
+  std::filesystem::path golden = data_path("golden");
 };
 
 struct GoldenPaths {
@@ -33,9 +33,16 @@ GoldenPaths golden_files(const std::filesystem::path& root, const std::string& r
 GoldenPaths golden_paths(const std::filesystem::path& scene_file, OutputFormat format, const GoldenRoots& roots);
 
 // Each argument is a scene file (kept in order) or a folder (every *.json
-// below it, sorted); no arguments means the scenes root. Error(input) for an
-// argument that does not exist.
+// below it, sorted); no arguments means the scenes root. A relative argument
+// that names nothing in the working directory is looked up in the data folder
+// (util/data_dir.h). Error(input) for an argument found in neither.
 std::vector<std::filesystem::path> collect_scene_files(const std::vector<std::string>& args,
                                                        const std::filesystem::path& scenes_root);
+
+// collect_scene_files, for commands that judge scenes by their goldens (check,
+// golden): Error(usage) before anything runs for a scene that is not under
+// roots.scenes, since it has no golden path.
+std::vector<std::filesystem::path> collect_golden_scene_files(const std::vector<std::string>& args,
+                                                              const GoldenRoots& roots);
 
 }  // namespace sheen

@@ -10,7 +10,7 @@
 #include "grade/grade_report.h"
 #include "grade/score_files.h"
 #include "grade/rubric.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen {
 
@@ -29,7 +29,7 @@ struct GradeOptions {
   std::filesystem::path variant_cache;
   std::filesystem::path self = "/proc/self/exe";  // the sheen binary the children run
   // The reference shaders blame grades against (docs/grading.md, "Blame").
-  std::filesystem::path reference = std::filesystem::path(kSourceDir) / "glsl";
+  std::filesystem::path reference = data_path("glsl");
   Rubric rubric;  // --rubric, loaded by the command (default rubric/cs354.json)
 };
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/error.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen {
 namespace fs = std::filesystem;
@@ -91,7 +91,7 @@ double SeverityDeductions::of(Severity severity) const {
   return kTaskPoints;
 }
 
-fs::path default_rubric_file() { return fs::path(kSourceDir) / "rubric" / "cs354.json"; }
+fs::path default_rubric_file() { return data_path("rubric/cs354.json"); }
 
 Rubric load_rubric(const fs::path& file) {
   const RubricReader r(file);

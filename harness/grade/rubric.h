@@ -39,7 +39,7 @@ struct Rubric {
   SeverityDeductions torus_vert;
 };
 
-// rubric/cs354.json of the source tree (sheen::kSourceDir).
+// rubric/cs354.json of the data folder (util/data_dir.h).
 std::filesystem::path default_rubric_file();
 
 // Reads and validates a rubric (JSON, // and /* */ comments allowed).

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "util/data_dir.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -44,6 +45,7 @@ std::string read_bounded_file(const std::filesystem::path& file, std::uintmax_t 
   auto refuse = [&](const std::string& reason) {
     return Error(ExitCode::input, fmt::format("{}: cannot read {}: {}", file.string(), what, reason));
   };
+  require_data_found(file);  // a data default, and no data folder: say so
   // O_NONBLOCK: opening a FIFO with no writer returns at once instead of
   // waiting for one (POSIX open(2)); the descriptor is refused just below.
   const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));

@@ -12,12 +12,11 @@
 #include "gl/gl_renderer.h"
 #include "scene/scene_file.h"
 #include "util/malloc_policy.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kSource = sheen::kSourceDir;
 
 sheen::AssetLibrary& assets() {
   static sheen::AssetLibrary library;
@@ -30,13 +29,13 @@ sheen::GlRenderer& gl() {
 }
 
 sheen::Scene task_scene(const std::string& name) {
-  return sheen::load_scene(kSource / "scenes/tasks" / (name + ".json"),
+  return sheen::load_scene(sheen::data_path("scenes/tasks") / (name + ".json"),
                            {{"image.width", "640"}, {"image.height", "480"}});
 }
 
 void BM_GpuRender(benchmark::State& state, const std::string& name) {
   const sheen::Scene scene = task_scene(name);
-  const sheen::ShaderPair shaders = sheen::load_shader_pair(scene, kSource / "glsl");
+  const sheen::ShaderPair shaders = sheen::load_shader_pair(scene, sheen::data_path("glsl"));
   gl().render(scene, shaders);  // warm: compile, JIT, upload
   for (auto _ : state) benchmark::DoNotOptimize(gl().render(scene, shaders).image.pixels.data());
 }

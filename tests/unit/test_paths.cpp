@@ -1,6 +1,7 @@
 #include "test_paths.h"
 
 namespace sheen::test {
+const char* const kSourceTree = SHEEN_SOURCE_TREE_PATH;
 const char* const kTestTmp = SHEEN_TEST_TMP_PATH;
 const char* const kBinary = SHEEN_BINARY_PATH;
 

@@ -54,8 +54,6 @@ function(add_module name)
   add_library(sheen_${name} STATIC ${sources})
 endfunction()
 add_module(util ${harness}/util/*.cpp)
-set_source_files_properties(${harness}/util/source_dir.cpp PROPERTIES
-  COMPILE_DEFINITIONS SHEEN_SOURCE_DIR="${SHEEN_SOURCE_DIR}")
 add_module(image ${harness}/image/*.cpp)
 add_module(scene ${harness}/scene/*.cpp)
 add_module(compare ${harness}/compare/*.cpp)
