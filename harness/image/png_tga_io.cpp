@@ -1,10 +1,12 @@
 // PNG, JPEG and TGA through stb_image / stb_image_write (their
-// implementations live in Debian's libstb.so; never define STB_*_IMPLEMENTATION).
+// implementations live in Debian's libstb.so; never define STB_*_IMPLEMENTATION),
+// the common PNG first through image/png_decode.h.
 #include <climits>
 #include <cstring>
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <stb_image.h>
@@ -13,6 +15,7 @@
 #include "image/image_io.h"
 #include "image/image_io_detail.h"
 #include "image/length_fields.h"
+#include "image/png_decode.h"
 #include "image/tga_data.h"
 #include "util/input_limits.h"
 
@@ -74,6 +77,8 @@ Image8 read_image8(const std::filesystem::path& file, int channels) {
     image_detail::throw_read_error(file, *missing);
   if (auto overrun = image_detail::png_chunk_overrun(data_in, bytes.size()))
     image_detail::throw_read_error(file, *overrun);
+  if (auto common = image_detail::decode_common_png(data_in, bytes.size()))
+    if (channels == 0 || channels == common->channels) return std::move(*common);
   // stb_image returns the picture's top row first for every format, TGA of
   // either origin included, as long as flip-on-load stays off (its default).
   std::unique_ptr<unsigned char, StbFree> data(

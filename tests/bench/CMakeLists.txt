@@ -4,3 +4,12 @@ find_package(benchmark REQUIRED)
 add_executable(sheen_bench bench_render.cpp)
 target_link_libraries(sheen_bench PRIVATE sheen_core benchmark::benchmark)
 set_target_properties(sheen_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# PNG decoders side by side (tests/bench/png_decode.cpp); only where libpng and
+# libspng are installed: they are candidates measured, not dependencies.
+pkg_check_modules(PNG_CANDIDATES IMPORTED_TARGET libpng spng)
+if(PNG_CANDIDATES_FOUND)
+  add_executable(png_decode_bench png_decode.cpp)
+  target_link_libraries(png_decode_bench PRIVATE sheen_core PkgConfig::PNG_CANDIDATES)
+  set_target_properties(png_decode_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

@@ -17,6 +17,7 @@ set(fuzz ${SHEEN_SOURCE_DIR}/tests/fuzz)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenEXR REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -34,7 +35,8 @@ include_directories(${harness} ${fuzz})
 # stb_image compiled here from Debian's header (the code of libstb.so), so the
 # decoders are instrumented: coverage guides the fuzzer inside them and ASan
 # sees their reads. OpenEXR stays the system library: ASan still checks every
-# allocation it makes (malloc_limit_mb), but coverage stops at its boundary.
+# allocation it makes (malloc_limit_mb), but coverage stops at its boundary;
+# so does libdeflate's (image/png_decode.cpp's own code is instrumented).
 add_library(sheen_stb STATIC ${fuzz}/stb_implementation.cpp)
 target_include_directories(sheen_stb PUBLIC ${STB_INCLUDE_DIRS})  # not libstb.so
 # Third-party code: no warnings; and stb's PNG reader copies a zero-length IDAT
@@ -61,7 +63,7 @@ add_module(scene ${harness}/scene/*.cpp)
 add_module(compare ${harness}/compare/*.cpp)
 add_module(grade ${harness}/grade/*.cpp)
 target_link_libraries(sheen_util PUBLIC fmt::fmt Threads::Threads)
-target_link_libraries(sheen_image PUBLIC sheen_util sheen_stb OpenEXR::OpenEXR)
+target_link_libraries(sheen_image PUBLIC sheen_util sheen_stb PkgConfig::DEFLATE OpenEXR::OpenEXR)
 target_link_libraries(sheen_scene PUBLIC sheen_util nlohmann_json::nlohmann_json)
 target_link_libraries(sheen_compare PUBLIC sheen_util nlohmann_json::nlohmann_json)
 target_link_libraries(sheen_grade PUBLIC sheen_util)

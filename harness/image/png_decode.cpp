@@ -1,0 +1,136 @@
+#include "image/png_decode.h"
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <libdeflate.h>
+
+namespace sheen::image_detail {
+namespace {
+
+std::uint32_t big_endian32(const unsigned char* p) {
+  return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 | p[3];
+}
+
+struct Header {
+  int width = 0, height = 0, channels = 0;
+};
+
+// IHDR (PNG 1.2 section 11.2.2): bit depth 8; colour type 0 grey, 2 RGB,
+// 4 grey + alpha, 6 RGBA; compression, filter and interlace methods 0.
+std::optional<Header> common_header(const unsigned char* ihdr) {
+  const std::uint32_t w = big_endian32(ihdr), h = big_endian32(ihdr + 4);
+  const int depth = ihdr[8], colour = ihdr[9];
+  if (depth != 8 || ihdr[10] != 0 || ihdr[11] != 0 || ihdr[12] != 0) return std::nullopt;
+  if (w == 0 || h == 0 || w > INT32_MAX || h > INT32_MAX) return std::nullopt;
+  const int channels = colour == 0 ? 1 : colour == 2 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 0;
+  if (channels == 0) return std::nullopt;
+  return Header{static_cast<int>(w), static_cast<int>(h), channels};
+}
+
+// The header and the zlib stream (every IDAT's data, in order); nullopt for
+// a chunk stb_image would treat differently: a critical chunk other than
+// IHDR, IDAT and IEND (PLTE included), or tRNS, which can add alpha.
+struct Chunks {
+  Header header;
+  std::vector<std::string_view> idat;
+};
+
+std::optional<Chunks> read_chunks(const unsigned char* data, std::size_t size) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (size < 8 + 25 || std::memcmp(data, kSignature, 8) != 0) return std::nullopt;
+  if (big_endian32(data + 8) != 13 || std::memcmp(data + 12, "IHDR", 4) != 0) return std::nullopt;
+  const auto header = common_header(data + 16);
+  if (!header) return std::nullopt;
+  Chunks chunks{*header, {}};
+  for (std::size_t pos = 8 + 25; pos + 12 <= size;) {
+    const std::size_t length = big_endian32(data + pos);
+    const std::string_view type(reinterpret_cast<const char*>(data + pos + 4), 4);
+    if (length > size - pos - 12) return std::nullopt;
+    if (type == "IEND") return chunks.idat.empty() ? std::nullopt : std::optional<Chunks>(chunks);
+    if (type == "IDAT") {
+      chunks.idat.emplace_back(reinterpret_cast<const char*>(data + pos + 8), length);
+    } else if (type == "tRNS" || (type[0] & 0x20) == 0) {  // bit 5 of the first byte clear: critical
+      return std::nullopt;
+    }
+    pos += 12 + length;
+  }
+  return std::nullopt;  // no IEND
+}
+
+struct DecompressorFree {
+  void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
+};
+
+// Inflates the zlib stream (adler-32 checked) into exactly `size` bytes.
+bool inflate_exactly(const std::vector<std::string_view>& idat, unsigned char* out, std::size_t size) {
+  std::string joined;
+  std::string_view stream = idat.front();
+  if (idat.size() > 1) {
+    for (std::string_view part : idat) joined += part;
+    stream = joined;
+  }
+  std::unique_ptr<libdeflate_decompressor, DecompressorFree> d(libdeflate_alloc_decompressor());
+  if (!d) return false;
+  std::size_t written = 0;
+  return libdeflate_zlib_decompress(d.get(), stream.data(), stream.size(), out, size, &written) ==
+             LIBDEFLATE_SUCCESS &&
+         written == size;
+}
+
+// The Paeth predictor (PNG 1.2 section 6.6).
+int paeth(int a, int b, int c) {
+  const int p = a + b - c;
+  const int pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  if (pa <= pb && pa <= pc) return a;
+  return pb <= pc ? b : c;
+}
+
+// Reverses one row's filter (PNG 1.2 section 6): a is the byte bpp to the
+// left, b the byte above (0 on the first row), c the one above a.
+bool unfilter_row(int filter, const unsigned char* in, const unsigned char* above, unsigned char* out,
+                  std::size_t length, std::size_t bpp) {
+  auto left = [&](std::size_t i) { return i >= bpp ? int{out[i - bpp]} : 0; };
+  auto up = [&](std::size_t i) { return above ? int{above[i]} : 0; };
+  auto up_left = [&](std::size_t i) { return above && i >= bpp ? int{above[i - bpp]} : 0; };
+  switch (filter) {
+    case 0: std::memcpy(out, in, length); return true;
+    case 1: for (std::size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(in[i] + left(i)); return true;
+    case 2: for (std::size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(in[i] + up(i)); return true;
+    case 3:
+      for (std::size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(in[i] + ((left(i) + up(i)) >> 1));
+      return true;
+    case 4:
+      for (std::size_t i = 0; i < length; ++i)
+        out[i] = static_cast<unsigned char>(in[i] + paeth(left(i), up(i), up_left(i)));
+      return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+std::optional<Image8> decode_common_png(const unsigned char* data, std::size_t size) {
+  const auto chunks = read_chunks(data, size);
+  if (!chunks) return std::nullopt;
+  const Header& h = chunks->header;
+  const std::size_t row_bytes = static_cast<std::size_t>(h.width) * h.channels;
+  const std::size_t filtered_row = row_bytes + 1;  // each row starts with its filter type byte
+  std::vector<unsigned char> filtered(filtered_row * static_cast<std::size_t>(h.height));
+  if (!inflate_exactly(chunks->idat, filtered.data(), filtered.size())) return std::nullopt;
+  Image8 image(h.width, h.height, h.channels, kNoFill);  // every row is written below
+  for (int y = 0; y < h.height; ++y) {
+    const unsigned char* in = filtered.data() + filtered_row * static_cast<std::size_t>(y);
+    unsigned char* out = &image.at(0, y);
+    const unsigned char* above = y > 0 ? &image.at(0, y - 1) : nullptr;
+    if (!unfilter_row(in[0], in + 1, above, out, row_bytes, static_cast<std::size_t>(h.channels)))
+      return std::nullopt;
+  }
+  return image;
+}
+
+}  // namespace sheen::image_detail
