@@ -3,10 +3,12 @@
 // 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error.
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "cli/commands.h"
 #include "compare/compare.h"
 #include "compare/compare_json.h"
+#include "compare/parallel_rows.h"
 #include "image/image_io.h"
 #include "scene/scene_file.h"
 #include "util/json_text.h"
@@ -104,10 +107,22 @@ CompareResult compare_naming_files(const DiffOptions& o, const ImageF& reference
 // with more channels is a size mismatch (compare_images says so).
 ImageF read_envelope(const DiffOptions& o) { return o.envelope.empty() ? ImageF() : read_image(o.envelope); }
 
+// Decoding the two images is most of diff's time (docs/benchmarks.md), so
+// with two threads or more the result is read on a second thread meanwhile.
+// The reference's error, if any, is the one reported, as when read in turn.
+std::pair<ImageF, ImageF> read_reference_and_result(const DiffOptions& o) {
+  if (resolve_thread_count(o.threads, 2) < 2) {
+    ImageF reference = read_image(o.reference);
+    return {std::move(reference), read_image(o.result)};
+  }
+  std::future<ImageF> result = std::async(std::launch::async, [&o] { return read_image(o.result); });
+  ImageF reference = read_image(o.reference);  // on a throw, result's destructor waits for its thread
+  return {std::move(reference), result.get()};
+}
+
 int run_diff(const DiffOptions& o) {
   const Tolerances tol = resolve_tolerances(o);
-  const ImageF reference = read_image(o.reference);
-  const ImageF result = read_image(o.result);
+  const auto [reference, result] = read_reference_and_result(o);
   const ImageF envelope = read_envelope(o);
   const int channels = colour_channels(reference, result);
   const CompareResult compared = compare_naming_files(o, reference, result, tol, channels, &envelope);

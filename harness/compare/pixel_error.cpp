@@ -18,18 +18,42 @@ std::string describe(const ImageF& image) {
                      image.channels == 1 ? "" : "s");
 }
 
+// |a - b| where finite, +inf otherwise: a NaN or an overflow never matches.
+inline float finite_distance(float a, float b) {
+  const float d = std::abs(a - b);
+  return d <= std::numeric_limits<float>::max() ? d : kInfinity;
+}
+
+// max over the first `channels` channels of finite_distance; Channels > 0
+// fixes the count at compile time (1 and 3, the counts sheen diff compares),
+// so the loop unrolls and no candidate leaves it early.
+template <int Channels>
+float pixel_distance(const float* pa, const float* pb, int channels) {
+  const int n = Channels > 0 ? Channels : channels;
+  float distance = 0.0f;
+  for (int c = 0; c < n; ++c) distance = std::max(distance, finite_distance(pa[c], pb[c]));
+  return distance;
+}
+
 // r(p) = min over q in window(p) of max_c |fixed(p) - moving(q)|.
-float window_min_distance(const ImageF& fixed, const ImageF& moving, int x, int y, int radius,
-                          int channels) {
+template <int Channels>
+float window_min_distance(const ImageF& fixed, const ImageF& moving, int x, int y, int radius, int channels) {
   const int x0 = std::max(0, x - radius), x1 = std::min(fixed.width - 1, x + radius);
   const int y0 = std::max(0, y - radius), y1 = std::min(fixed.height - 1, y + radius);
+  const float* p = &fixed.at(x, y);
   float best = kInfinity;
   for (int qy = y0; qy <= y1; ++qy) {
-    for (int qx = x0; qx <= x1; ++qx) {
-      best = std::min(best, channel_distance(fixed, x, y, moving, qx, qy, channels));
-    }
+    const float* row = &moving.at(0, qy);
+    for (int qx = x0; qx <= x1; ++qx)
+      best = std::min(best, pixel_distance<Channels>(p, row + static_cast<std::ptrdiff_t>(qx) * moving.channels, channels));
   }
   return best;
+}
+
+float window_min_distance(const ImageF& fixed, const ImageF& moving, int x, int y, int radius, int channels) {
+  if (channels == 3) return window_min_distance<3>(fixed, moving, x, y, radius, channels);
+  if (channels == 1) return window_min_distance<1>(fixed, moving, x, y, radius, channels);
+  return window_min_distance<0>(fixed, moving, x, y, radius, channels);
 }
 
 }  // namespace
@@ -78,15 +102,7 @@ void check_tolerances(const Tolerances& tol) {
 
 float channel_distance(const ImageF& a, int ax, int ay, const ImageF& b, int bx, int by,
                        int channels) {
-  const float* pa = &a.at(ax, ay);
-  const float* pb = &b.at(bx, by);
-  float distance = 0.0f;
-  for (int c = 0; c < channels; ++c) {
-    const float d = std::abs(pa[c] - pb[c]);
-    if (!std::isfinite(d)) return kInfinity;
-    distance = std::max(distance, d);
-  }
-  return distance;
+  return pixel_distance<0>(&a.at(ax, ay), &b.at(bx, by), channels);
 }
 
 float position_residual(const ImagePair& pair, int x, int y, int radius) {

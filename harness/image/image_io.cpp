@@ -69,7 +69,7 @@ Image8 to_image8(const ImageF& image) {
 }
 
 ImageF to_float(const Image8& image) {
-  ImageF out(image.width, image.height, image.channels);
+  ImageF out(image.width, image.height, image.channels, kNoFill);  // every value is written below
   std::transform(image.pixels.begin(), image.pixels.end(), out.pixels.begin(),
                  [](std::uint8_t v) { return static_cast<float>(v) / 255.0f; });
   return out;
