@@ -1,5 +1,7 @@
 // sheen: headless GLSL shader regression harness and grader.
+#include <array>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <new>
 
@@ -9,20 +11,49 @@
 #include "util/error.h"
 #include "util/malloc_policy.h"
 
+namespace {
+
+struct Subcommand {
+  const char* name;
+  void (*add)(CLI::App& app, int& exit_code);
+};
+
+// In the order `sheen --help` lists them.
+constexpr std::array<Subcommand, 8> kSubcommands{{
+    {"render", sheen::cli::add_render_command},
+    {"assets", sheen::cli::add_assets_command},
+    {"diff", sheen::cli::add_diff_command},
+    {"golden", sheen::cli::add_golden_command},
+    {"check", sheen::cli::add_check_command},
+    {"grade", sheen::cli::add_grade_command},
+    {"bench", sheen::cli::add_bench_command},
+    {"stress", sheen::cli::add_stress_command},
+}};
+
+// Only the parser that this command line uses is built: the subcommand named
+// by the first argument (the app has no options of its own but --help and
+// --version), none for --version, every one otherwise (--help, no
+// subcommand, a misspelt one), so that help and errors list them all.
+// Building all eight parsers was most of sheen's own start-up
+// (docs/benchmarks.md, "Start-up").
+void add_subcommands(CLI::App& app, int argc, char** argv, int& exit_code) {
+  const char* first = argc > 1 ? argv[1] : "";
+  if (std::strcmp(first, "--version") == 0) return;
+  for (const Subcommand& sub : kSubcommands) {
+    if (std::strcmp(first, sub.name) == 0) return sub.add(app, exit_code);
+  }
+  for (const Subcommand& sub : kSubcommands) sub.add(app, exit_code);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   sheen::keep_freed_heap_for_reuse();
   CLI::App app{"sheen: render the course's GLSL shaders headless, check them against a CPU reference"};
   app.set_version_flag("--version", std::string("sheen ") + SHEEN_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;
-  sheen::cli::add_render_command(app, exit_code);
-  sheen::cli::add_assets_command(app, exit_code);
-  sheen::cli::add_diff_command(app, exit_code);
-  sheen::cli::add_golden_command(app, exit_code);
-  sheen::cli::add_check_command(app, exit_code);
-  sheen::cli::add_grade_command(app, exit_code);
-  sheen::cli::add_bench_command(app, exit_code);
-  sheen::cli::add_stress_command(app, exit_code);
+  add_subcommands(app, argc, argv, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
