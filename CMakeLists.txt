@@ -9,9 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
-pkg_check_modules(GLEW REQUIRED IMPORTED_TARGET glew)
+# GL and EGL through libepoxy, which loads libEGL and the GL library at the
+# first call (harness/gl/egl_context.cpp): commands that draw nothing start
+# without them (docs/benchmarks.md, "Start-up").
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenEXR REQUIRED)

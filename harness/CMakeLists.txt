@@ -10,7 +10,7 @@ target_compile_definitions(sheen_core PUBLIC
   SHEEN_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_CTOR_INIT)
 target_link_libraries(sheen_core PUBLIC
-  PkgConfig::EGL PkgConfig::OPENGL PkgConfig::GLEW PkgConfig::STB PkgConfig::DEFLATE
+  PkgConfig::EPOXY PkgConfig::STB PkgConfig::DEFLATE
   OpenEXR::OpenEXR fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 
 # The source path on one file only (util/source_dir.h).

@@ -1,8 +1,8 @@
 #include "gl/egl_context.h"
 
-#include <GL/glew.h>
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
+#include <dlfcn.h>
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
 
 #include <fmt/format.h>
 
@@ -77,35 +77,32 @@ const char* gl_string(GLenum name) {
   return s ? s : "";
 }
 
-// Debian's libGLEW is a GLX build: under EGL glewInit() returns
-// GLEW_ERROR_NO_GLX_DISPLAY (4) although every GL entry point loaded. Accept
-// that, then check the entry points this program calls.
-void load_gl_entry_points() {
-  glewExperimental = GL_TRUE;
-  const GLenum status = glewInit();
-  if (status != GLEW_OK && status != GLEW_ERROR_NO_GLX_DISPLAY)
-    fail(fmt::format("glewInit failed with code {}", status));
-  const std::array<std::pair<const char*, const void*>, 12> needed{{
-      {"glCreateShader", reinterpret_cast<const void*>(glCreateShader)},
-      {"glShaderSource", reinterpret_cast<const void*>(glShaderSource)},
-      {"glLinkProgram", reinterpret_cast<const void*>(glLinkProgram)},
-      {"glGetActiveUniform", reinterpret_cast<const void*>(glGetActiveUniform)},
-      {"glUniformMatrix4fv", reinterpret_cast<const void*>(glUniformMatrix4fv)},
-      {"glBindAttribLocation", reinterpret_cast<const void*>(glBindAttribLocation)},
-      {"glGenFramebuffers", reinterpret_cast<const void*>(glGenFramebuffers)},
-      {"glFramebufferRenderbuffer", reinterpret_cast<const void*>(glFramebufferRenderbuffer)},
-      {"glGenBuffers", reinterpret_cast<const void*>(glGenBuffers)},
-      {"glVertexAttribPointer", reinterpret_cast<const void*>(glVertexAttribPointer)},
-      {"glActiveTexture", reinterpret_cast<const void*>(glActiveTexture)},
-      {"glGenVertexArrays", reinterpret_cast<const void*>(glGenVertexArrays)},
-  }};
-  for (const auto& [name, pointer] : needed)
-    if (!pointer) fail(fmt::format("GL entry point {} did not load", name));
+// libepoxy (gl/ includes its headers, sheen links nothing else of GL) opens
+// libEGL at the first EGL call, so a command that draws nothing never loads
+// GL (docs/benchmarks.md, "Start-up"); but it aborts the process if the
+// library is missing. Opening it here first turns that into this error.
+void require_egl_library() {
+  if (dlopen("libEGL.so.1", RTLD_LAZY | RTLD_GLOBAL) == nullptr)  // kept open: epoxy uses it from now on
+    throw Error(ExitCode::no_context, fmt::format("no OpenGL context: cannot load libEGL.so.1 ({})", dlerror()));
+}
+
+// libepoxy resolves each GL function at its first call and aborts if the
+// driver has none, so what gl/ calls is checked here once: GL 3.0, or the
+// two extensions that carry its framebuffer objects, multisample
+// renderbuffers, blits and vertex arrays (everything older is GL 2.0).
+void require_gl_entry_points() {
+  const int version = epoxy_gl_version();
+  if (version >= 30) return;
+  if (epoxy_has_gl_extension("GL_ARB_framebuffer_object") && epoxy_has_gl_extension("GL_ARB_vertex_array_object"))
+    return;
+  fail(fmt::format("OpenGL {}.{} without ARB_framebuffer_object and ARB_vertex_array_object (3.0 needed)",
+                   version / 10, version % 10));
 }
 
 }  // namespace
 
 EglContext::EglContext(const GpuSelection& gpu) {
+  require_egl_library();
   EGLDisplay display = open_display(gpu, driver_.egl_platform);
   if (display == EGL_NO_DISPLAY) fail("cannot open the EGL " + driver_.egl_platform + " display");
   EGLint major = 0, minor = 0;
@@ -116,7 +113,7 @@ EglContext::EglContext(const GpuSelection& gpu) {
   EGLContext context = create_compat_context(display);
   context_ = context;
   make_current();
-  load_gl_entry_points();
+  require_gl_entry_points();
   driver_.vendor = gl_string(GL_VENDOR);
   driver_.renderer = gl_string(GL_RENDERER);
   driver_.version = gl_string(GL_VERSION);

@@ -2,7 +2,7 @@
 // The render target: an FBO of the scene's size (RGBA8, or RGBA32F for EXR
 // scenes) with a 24-bit depth buffer, and for msaa_samples > 1 a multisample
 // FBO drawn into and resolved into the single-sample one before readback.
-#include <GL/glew.h>
+#include <epoxy/gl.h>
 
 #include "scene/scene.h"
 

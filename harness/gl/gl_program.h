@@ -2,7 +2,7 @@
 // A linked GLSL program and what the renderer needs to know about it: its
 // active uniforms (which decide the textures a scene builds) and their
 // locations. A uniform a shader does not use is skipped, as the course did.
-#include <GL/glew.h>
+#include <epoxy/gl.h>
 
 #include <map>
 #include <string>

@@ -1,6 +1,6 @@
 #include "gl/gl_renderer.h"
 
-#include <GL/glew.h>
+#include <epoxy/gl.h>
 
 #include <fmt/format.h>
 

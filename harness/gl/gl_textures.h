@@ -2,7 +2,7 @@
 // Uploads the CPU-built mip chains level by level (no glGenerateMipmap), so
 // that the GL texture holds exactly the texels the CPU reference samples.
 // Filters and wraps as the course set them (original-harness.md, "Textures").
-#include <GL/glew.h>
+#include <epoxy/gl.h>
 
 #include "assets/texture_data.h"
 

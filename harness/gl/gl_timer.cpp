@@ -3,8 +3,7 @@
 namespace sheen {
 
 GlTimer::GlTimer() {
-  const bool supported = GLEW_VERSION_3_3 || GLEW_ARB_timer_query;
-  if (supported && glGenQueries && glBeginQuery && glGetQueryObjectui64v) glGenQueries(1, &query_);
+  if (epoxy_gl_version() >= 33 || epoxy_has_gl_extension("GL_ARB_timer_query")) glGenQueries(1, &query_);
 }
 
 GlTimer::~GlTimer() {

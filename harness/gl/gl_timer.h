@@ -2,7 +2,7 @@
 // GPU time of a stretch of GL commands: a GL_TIME_ELAPSED query (GL 3.3 /
 // ARB_timer_query; GL 4.5 compatibility spec, 4.3 "Time Queries"). Drivers
 // without it report no time rather than a made-up one.
-#include <GL/glew.h>
+#include <epoxy/gl.h>
 
 #include <optional>
 

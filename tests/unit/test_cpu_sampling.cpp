@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include <GL/glew.h>
+#include <epoxy/gl.h>
 
 #include <algorithm>
 #include <vector>
