@@ -95,15 +95,17 @@ void add_nonfinite(RowStats& row, int x, int channel) {
 RowStats compare_row(const ImagePair& pair, const Tolerances& tol, int y) {
   RowStats row;
   for (int x = 0; x < pair.reference.width; ++x) {
-    const int bad_reference = first_nonfinite_channel(pair.reference, x, y, pair.channels);
-    if (bad_reference >= 0 && row.bad_reference_x < 0) {
-      row.bad_reference_x = x;
-      row.bad_reference_channel = bad_reference;
-    }
-    const int bad_result = first_nonfinite_channel(pair.result, x, y, pair.channels);
-    if (bad_result >= 0) {
-      add_nonfinite(row, x, bad_result);
-      continue;
+    if (!pair.finite) {
+      const int bad_reference = first_nonfinite_channel(pair.reference, x, y, pair.channels);
+      if (bad_reference >= 0 && row.bad_reference_x < 0) {
+        row.bad_reference_x = x;
+        row.bad_reference_channel = bad_reference;
+      }
+      const int bad_result = first_nonfinite_channel(pair.result, x, y, pair.channels);
+      if (bad_result >= 0) {
+        add_nonfinite(row, x, bad_result);
+        continue;
+      }
     }
     const float e1 = add_metrics(row, pair, x, y);
     const PixelLimits lim = pixel_limits(pair, tol, x, y);
@@ -201,7 +203,8 @@ CompareResult compare_images(const ImageF& reference, const ImageF& result,
                              const Tolerances& tol, int channels, int threads, const ImageF* envelope) {
   check_comparable(reference, result, channels);
   check_tolerances(tol);
-  const ImagePair pair{reference, result, channels, checked_envelope(envelope, reference)};
+  const ImagePair pair{reference, result, channels, checked_envelope(envelope, reference),
+                       all_finite(reference, channels) && all_finite(result, channels)};
   std::vector<RowStats> rows(static_cast<std::size_t>(reference.height));
   parallel_rows(reference.height, threads, [&](int y) { rows[y] = compare_row(pair, tol, y); });
   throw_if_bad_reference(reference, rows);

@@ -19,24 +19,28 @@ std::string describe(const ImageF& image) {
 }
 
 // |a - b| where finite, +inf otherwise: a NaN or an overflow never matches.
+// Finite: both values are known to be finite, so |a - b| is a number (an
+// overflow gives +inf as it is) and the check is left out.
+template <bool Finite>
 inline float finite_distance(float a, float b) {
   const float d = std::abs(a - b);
+  if constexpr (Finite) return d;
   return d <= std::numeric_limits<float>::max() ? d : kInfinity;
 }
 
 // max over the first `channels` channels of finite_distance; Channels > 0
 // fixes the count at compile time (1 and 3, the counts sheen diff compares),
 // so the loop unrolls and no candidate leaves it early.
-template <int Channels>
+template <int Channels, bool Finite>
 float pixel_distance(const float* pa, const float* pb, int channels) {
   const int n = Channels > 0 ? Channels : channels;
   float distance = 0.0f;
-  for (int c = 0; c < n; ++c) distance = std::max(distance, finite_distance(pa[c], pb[c]));
+  for (int c = 0; c < n; ++c) distance = std::max(distance, finite_distance<Finite>(pa[c], pb[c]));
   return distance;
 }
 
 // r(p) = min over q in window(p) of max_c |fixed(p) - moving(q)|.
-template <int Channels>
+template <int Channels, bool Finite>
 float window_min_distance(const ImageF& fixed, const ImageF& moving, int x, int y, int radius, int channels) {
   const int x0 = std::max(0, x - radius), x1 = std::min(fixed.width - 1, x + radius);
   const int y0 = std::max(0, y - radius), y1 = std::min(fixed.height - 1, y + radius);
@@ -44,16 +48,26 @@ float window_min_distance(const ImageF& fixed, const ImageF& moving, int x, int 
   float best = kInfinity;
   for (int qy = y0; qy <= y1; ++qy) {
     const float* row = &moving.at(0, qy);
-    for (int qx = x0; qx <= x1; ++qx)
-      best = std::min(best, pixel_distance<Channels>(p, row + static_cast<std::ptrdiff_t>(qx) * moving.channels, channels));
+    for (int qx = x0; qx <= x1; ++qx) {
+      const float* q = row + static_cast<std::ptrdiff_t>(qx) * moving.channels;
+      best = std::min(best, pixel_distance<Channels, Finite>(p, q, channels));
+    }
   }
   return best;
 }
 
+template <bool Finite>
 float window_min_distance(const ImageF& fixed, const ImageF& moving, int x, int y, int radius, int channels) {
-  if (channels == 3) return window_min_distance<3>(fixed, moving, x, y, radius, channels);
-  if (channels == 1) return window_min_distance<1>(fixed, moving, x, y, radius, channels);
-  return window_min_distance<0>(fixed, moving, x, y, radius, channels);
+  if (channels == 3) return window_min_distance<3, Finite>(fixed, moving, x, y, radius, channels);
+  if (channels == 1) return window_min_distance<1, Finite>(fixed, moving, x, y, radius, channels);
+  return window_min_distance<0, Finite>(fixed, moving, x, y, radius, channels);
+}
+
+template <bool Finite>
+float residual(const ImagePair& pair, int x, int y, int radius) {
+  const float r_ab = window_min_distance<Finite>(pair.reference, pair.result, x, y, radius, pair.channels);
+  const float r_ba = window_min_distance<Finite>(pair.result, pair.reference, x, y, radius, pair.channels);
+  return std::max(r_ab, r_ba);
 }
 
 }  // namespace
@@ -102,13 +116,29 @@ void check_tolerances(const Tolerances& tol) {
 
 float channel_distance(const ImageF& a, int ax, int ay, const ImageF& b, int bx, int by,
                        int channels) {
-  return pixel_distance<0>(&a.at(ax, ay), &b.at(bx, by), channels);
+  return pixel_distance<0, false>(&a.at(ax, ay), &b.at(bx, by), channels);
+}
+
+bool all_finite(const ImageF& image, int channels) {
+  // |v| <= max is false for NaN and infinities; no branch per value, so the
+  // loop vectorises (the whole buffer at once when every channel counts).
+  auto finite = [](const float* begin, const float* end) {
+    bool all = true;
+    for (const float* v = begin; v != end; ++v) all &= std::abs(*v) <= std::numeric_limits<float>::max();
+    return all;
+  };
+  if (channels == image.channels) return finite(image.pixels.data(), image.pixels.data() + image.pixels.size());
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = &image.at(x, y);
+      if (!finite(p, p + channels)) return false;
+    }
+  }
+  return true;
 }
 
 float position_residual(const ImagePair& pair, int x, int y, int radius) {
-  const float r_ab = window_min_distance(pair.reference, pair.result, x, y, radius, pair.channels);
-  const float r_ba = window_min_distance(pair.result, pair.reference, x, y, radius, pair.channels);
-  return std::max(r_ab, r_ba);
+  return pair.finite ? residual<true>(pair, x, y, radius) : residual<false>(pair, x, y, radius);
 }
 
 PixelClass classify_pixel(const ImagePair& pair, int x, int y, double threshold, int radius) {

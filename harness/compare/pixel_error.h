@@ -17,7 +17,13 @@ struct ImagePair {
   const ImageF& result;
   int channels;            // the first `channels` channels are compared
   const ImageF* envelope;  // per-pixel tolerance envelope (one channel) or null
+  // Every compared value of both images is finite (all_finite; always so for
+  // 8-bit files): then no distance needs its non-finite check.
+  bool finite = false;
 };
+
+// Whether the first `channels` channels of every pixel are finite.
+bool all_finite(const ImageF& image, int channels);
 
 // Throws SizeMismatch for unequal width/height, fewer than `channels`
 // channels or empty images; Error(usage) for channels < 1.

@@ -91,22 +91,28 @@ int paeth(int a, int b, int c) {
 }
 
 // Reverses one row's filter (PNG 1.2 section 6): a is the byte bpp to the
-// left, b the byte above (0 on the first row), c the one above a.
+// left (0 for the first pixel), b the byte above (the row above is zeros on
+// the first row), c the one above a. The first pixel's bytes are done apart,
+// so that the loops over the rest test nothing but their end.
 bool unfilter_row(int filter, const unsigned char* in, const unsigned char* above, unsigned char* out,
                   std::size_t length, std::size_t bpp) {
-  auto left = [&](std::size_t i) { return i >= bpp ? int{out[i - bpp]} : 0; };
-  auto up = [&](std::size_t i) { return above ? int{above[i]} : 0; };
-  auto up_left = [&](std::size_t i) { return above && i >= bpp ? int{above[i - bpp]} : 0; };
+  auto byte = [](int v) { return static_cast<unsigned char>(v); };
   switch (filter) {
     case 0: std::memcpy(out, in, length); return true;
-    case 1: for (std::size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(in[i] + left(i)); return true;
-    case 2: for (std::size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(in[i] + up(i)); return true;
+    case 1:
+      std::memcpy(out, in, bpp);
+      for (std::size_t i = bpp; i < length; ++i) out[i] = byte(in[i] + out[i - bpp]);
+      return true;
+    case 2:
+      for (std::size_t i = 0; i < length; ++i) out[i] = byte(in[i] + above[i]);
+      return true;
     case 3:
-      for (std::size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(in[i] + ((left(i) + up(i)) >> 1));
+      for (std::size_t i = 0; i < bpp; ++i) out[i] = byte(in[i] + (above[i] >> 1));
+      for (std::size_t i = bpp; i < length; ++i) out[i] = byte(in[i] + ((out[i - bpp] + above[i]) >> 1));
       return true;
     case 4:
-      for (std::size_t i = 0; i < length; ++i)
-        out[i] = static_cast<unsigned char>(in[i] + paeth(left(i), up(i), up_left(i)));
+      for (std::size_t i = 0; i < bpp; ++i) out[i] = byte(in[i] + paeth(0, above[i], 0));
+      for (std::size_t i = bpp; i < length; ++i) out[i] = byte(in[i] + paeth(out[i - bpp], above[i], above[i - bpp]));
       return true;
     default: return false;
   }
@@ -123,10 +129,11 @@ std::optional<Image8> decode_common_png(const unsigned char* data, std::size_t s
   std::vector<unsigned char> filtered(filtered_row * static_cast<std::size_t>(h.height));
   if (!inflate_exactly(chunks->idat, filtered.data(), filtered.size())) return std::nullopt;
   Image8 image(h.width, h.height, h.channels, kNoFill);  // every row is written below
+  const std::vector<unsigned char> zero_row(row_bytes, 0);  // "above" the first row
   for (int y = 0; y < h.height; ++y) {
     const unsigned char* in = filtered.data() + filtered_row * static_cast<std::size_t>(y);
     unsigned char* out = &image.at(0, y);
-    const unsigned char* above = y > 0 ? &image.at(0, y - 1) : nullptr;
+    const unsigned char* above = y > 0 ? &image.at(0, y - 1) : zero_row.data();
     if (!unfilter_row(in[0], in + 1, above, out, row_bytes, static_cast<std::size_t>(h.channels)))
       return std::nullopt;
   }
