@@ -2,7 +2,8 @@
 // with stb_image, libpng (its simplified API), libspng and sheen's common-PNG
 // path (image/png_decode.h: libdeflate) in turn, RUNS times each,
 // interleaved, from the same bytes in memory; prints each decoder's median
-// and minimum milliseconds, and says so if its pixels differ from stb's.
+// wall and CPU (this thread's, which a loaded machine stretches much less)
+// milliseconds, and says so if its pixels differ from stb's.
 // The numbers behind harness/image's choice of decoder (docs/benchmarks.md).
 #include <png.h>
 #include <spng.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -67,6 +69,12 @@ Pixels decode_sheen(const std::string& bytes) {
   return image ? Pixels(image->pixels.begin(), image->pixels.end()) : Pixels();
 }
 
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -85,22 +93,24 @@ int main(int argc, char** argv) {
   struct Decoder {
     const char* name;
     std::function<Pixels(const std::string&)> decode;
-    std::vector<double> ms;
+    std::vector<double> ms, cpu_ms;
   };
-  std::vector<Decoder> decoders{{"stb_image", decode_stb, {}}, {"libpng", decode_libpng, {}},
-                                {"libspng", decode_spng, {}}, {"sheen", decode_sheen, {}}};
+  std::vector<Decoder> decoders{{"stb_image", decode_stb, {}, {}}, {"libpng", decode_libpng, {}, {}},
+                                {"libspng", decode_spng, {}, {}}, {"sheen", decode_sheen, {}, {}}};
   const Pixels expected = decode_stb(bytes);
   for (int r = 0; r < runs; ++r) {
     for (Decoder& d : decoders) {
+      const double c0 = thread_cpu_ms();
       const auto t0 = std::chrono::steady_clock::now();
       const Pixels p = d.decode(bytes);
       const auto t1 = std::chrono::steady_clock::now();
+      d.cpu_ms.push_back(thread_cpu_ms() - c0);
       d.ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       if (p != expected) std::printf("%s: pixels differ from stb_image's\n", d.name);
     }
   }
   for (const Decoder& d : decoders)
-    std::printf("%-10s median %6.2f ms  min %6.2f ms\n", d.name, median(d.ms),
-                *std::min_element(d.ms.begin(), d.ms.end()));
+    std::printf("%-10s wall median %6.2f ms  min %6.2f ms  CPU median %6.2f ms\n", d.name, median(d.ms),
+                *std::min_element(d.ms.begin(), d.ms.end()), median(d.cpu_ms));
   return 0;
 }
