@@ -1,6 +1,8 @@
 #include "compare/pixel_error.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -120,12 +122,15 @@ float channel_distance(const ImageF& a, int ax, int ay, const ImageF& b, int bx,
 }
 
 bool all_finite(const ImageF& image, int channels) {
-  // |v| <= max is false for NaN and infinities; no branch per value, so the
-  // loop vectorises (the whole buffer at once when every channel counts).
+  // A float is NaN or infinite exactly when its exponent bits are all ones
+  // (IEEE 754 binary32). The largest exponent field, an integer maximum
+  // without a branch, vectorises (the whole buffer at once when every channel
+  // counts).
   auto finite = [](const float* begin, const float* end) {
-    bool all = true;
-    for (const float* v = begin; v != end; ++v) all &= std::abs(*v) <= std::numeric_limits<float>::max();
-    return all;
+    constexpr std::uint32_t kExponent = 0x7f800000u;
+    std::uint32_t largest = 0;
+    for (const float* v = begin; v != end; ++v) largest = std::max(largest, std::bit_cast<std::uint32_t>(*v) & kExponent);
+    return largest != kExponent;
   };
   if (channels == image.channels) return finite(image.pixels.data(), image.pixels.data() + image.pixels.size());
   for (int y = 0; y < image.height; ++y) {

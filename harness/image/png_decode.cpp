@@ -90,31 +90,49 @@ int paeth(int a, int b, int c) {
   return pb <= pc ? b : c;
 }
 
-// Reverses one row's filter (PNG 1.2 section 6): a is the byte bpp to the
+// Reverses one row's filter (PNG 1.2 section 6): a is the byte Bpp to the
 // left (0 for the first pixel), b the byte above (the row above is zeros on
-// the first row), c the one above a. The first pixel's bytes are done apart,
-// so that the loops over the rest test nothing but their end.
+// the first row), c the one above a. Bpp is fixed at compile time so that the
+// left pixel's bytes stay in registers: read back from `out`, each byte would
+// wait for the store of the one before.
+template <std::size_t Bpp>
 bool unfilter_row(int filter, const unsigned char* in, const unsigned char* above, unsigned char* out,
-                  std::size_t length, std::size_t bpp) {
+                  std::size_t length) {
   auto byte = [](int v) { return static_cast<unsigned char>(v); };
+  int a[Bpp] = {}, c[Bpp] = {};  // the left pixel's bytes and the ones above them
   switch (filter) {
     case 0: std::memcpy(out, in, length); return true;
     case 1:
-      std::memcpy(out, in, bpp);
-      for (std::size_t i = bpp; i < length; ++i) out[i] = byte(in[i] + out[i - bpp]);
+      for (std::size_t i = 0; i < length; i += Bpp)
+        for (std::size_t k = 0; k < Bpp; ++k) out[i + k] = byte(a[k] = byte(in[i + k] + a[k]));
       return true;
     case 2:
       for (std::size_t i = 0; i < length; ++i) out[i] = byte(in[i] + above[i]);
       return true;
     case 3:
-      for (std::size_t i = 0; i < bpp; ++i) out[i] = byte(in[i] + (above[i] >> 1));
-      for (std::size_t i = bpp; i < length; ++i) out[i] = byte(in[i] + ((out[i - bpp] + above[i]) >> 1));
+      for (std::size_t i = 0; i < length; i += Bpp)
+        for (std::size_t k = 0; k < Bpp; ++k) out[i + k] = byte(a[k] = byte(in[i + k] + ((a[k] + above[i + k]) >> 1)));
       return true;
     case 4:
-      for (std::size_t i = 0; i < bpp; ++i) out[i] = byte(in[i] + paeth(0, above[i], 0));
-      for (std::size_t i = bpp; i < length; ++i) out[i] = byte(in[i] + paeth(out[i - bpp], above[i], above[i - bpp]));
+      for (std::size_t i = 0; i < length; i += Bpp) {
+        for (std::size_t k = 0; k < Bpp; ++k) {
+          const int b = above[i + k];
+          out[i + k] = byte(a[k] = byte(in[i + k] + paeth(a[k], b, c[k])));
+          c[k] = b;
+        }
+      }
       return true;
     default: return false;
+  }
+}
+
+bool unfilter_row(int filter, const unsigned char* in, const unsigned char* above, unsigned char* out,
+                  std::size_t length, int bpp) {
+  switch (bpp) {
+    case 1: return unfilter_row<1>(filter, in, above, out, length);
+    case 2: return unfilter_row<2>(filter, in, above, out, length);
+    case 3: return unfilter_row<3>(filter, in, above, out, length);
+    default: return unfilter_row<4>(filter, in, above, out, length);
   }
 }
 
@@ -134,7 +152,7 @@ std::optional<Image8> decode_common_png(const unsigned char* data, std::size_t s
     const unsigned char* in = filtered.data() + filtered_row * static_cast<std::size_t>(y);
     unsigned char* out = &image.at(0, y);
     const unsigned char* above = y > 0 ? &image.at(0, y - 1) : zero_row.data();
-    if (!unfilter_row(in[0], in + 1, above, out, row_bytes, static_cast<std::size_t>(h.channels)))
+    if (!unfilter_row(in[0], in + 1, above, out, row_bytes, h.channels))
       return std::nullopt;
   }
   return image;
