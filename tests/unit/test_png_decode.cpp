@@ -7,12 +7,16 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "image/png_decode.h"
+#include "test_paths.h"
 
 namespace sheen {
 namespace {
@@ -143,6 +147,23 @@ TEST(PngDecode, OneColumnAndOneRow) {
     ASSERT_TRUE(fast.has_value());
     EXPECT_EQ(Bytes(fast->pixels.begin(), fast->pixels.end()), pixels);
   }
+}
+
+// The committed goldens (written by stb_image_write, whose filter choice
+// varies by row) decode through the fast path to stb_image's pixels, so every
+// comparison against them is unchanged.
+TEST(PngDecode, GoldensGiveStbsPixels) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(SHEEN_SOURCE_DIR) / "golden")) {
+    if (entry.path().extension() != ".png") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const Bytes png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto fast = image_detail::decode_common_png(png.data(), png.size());
+    ASSERT_TRUE(fast.has_value()) << entry.path();
+    EXPECT_EQ(Bytes(fast->pixels.begin(), fast->pixels.end()), stb_pixels(png)) << entry.path();
+    ++files;
+  }
+  EXPECT_GE(files, 91);
 }
 
 // Left to stb_image: what it treats differently or what this path does not
