@@ -82,8 +82,10 @@ const char* gl_string(GLenum name) {
 // GL (docs/benchmarks.md, "Start-up"); but it aborts the process if the
 // library is missing. Opening it here first turns that into this error.
 void require_egl_library() {
-  if (dlopen("libEGL.so.1", RTLD_LAZY | RTLD_GLOBAL) == nullptr)  // kept open: epoxy uses it from now on
-    throw Error(ExitCode::no_context, fmt::format("no OpenGL context: cannot load libEGL.so.1 ({})", dlerror()));
+  static void* const egl = dlopen("libEGL.so.1", RTLD_LAZY | RTLD_GLOBAL);  // once; kept open for epoxy
+  static const std::string why = egl != nullptr ? "" : dlerror();
+  if (egl == nullptr)
+    throw Error(ExitCode::no_context, fmt::format("no OpenGL context: cannot load libEGL.so.1 ({})", why));
 }
 
 // libepoxy resolves each GL function at its first call and aborts if the
