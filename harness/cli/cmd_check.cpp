@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/render_job.h"
+#include "golden/check_compare.h"
 #include "golden/check_report.h"
 #include "golden/golden_paths.h"
 #include "golden/golden_store.h"
@@ -53,11 +54,9 @@ void judge(CheckContext& ctx, const fs::path& file, SceneCheck& check) {
     write_check_images(dir, scene.format, gpu.image, nullptr, check.tolerances);
     return;
   }
-  // A golden without its envelope (made before envelopes) is judged without
-  // one; `sheen golden --verify` reports the missing file.
-  const ImageF* envelope = golden.envelope && !ctx.options.no_envelope ? &*golden.envelope : nullptr;
+  const ImageF* envelope = check_envelope(golden, ctx.options.no_envelope);
   check.envelope = envelope != nullptr;
-  check.metrics = compare_images(*golden.image, gpu.image, check.tolerances, 3, 0, envelope);
+  check.metrics = compare_with_golden(golden, gpu.image, check.tolerances, envelope);
   check.verdict = check.metrics->verdict;
   if (check.verdict != Verdict::pass)
     write_check_images(dir, scene.format, gpu.image, &*golden.image, check.tolerances, envelope);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   sheen::cli::add_grade_command(app, exit_code);
   sheen::cli::add_bench_command(app, exit_code);
   sheen::cli::add_stress_command(app, exit_code);
+  sheen::cli::add_mutate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -227,8 +227,10 @@ struct GlRenderer::Impl {
     programs.clear();
   }
 
+  static std::string program_key(const ShaderPair& shaders) { return shaders.vertex.text + '\0' + shaders.fragment.text; }
+
   const GlProgram& program_for(const ShaderPair& shaders, RenderStats& stats) {
-    std::string key = shaders.vertex.text + '\0' + shaders.fragment.text;
+    std::string key = program_key(shaders);
     auto it = programs.find(key);
     if (it != programs.end()) {
       stats.program_cached = true;
@@ -440,6 +442,11 @@ void GlRenderer::compile(const ShaderPair& shaders) {
   impl_->context->make_current();
   RenderStats stats;
   impl_->program_for(shaders, stats);
+}
+
+void GlRenderer::forget(const ShaderPair& shaders) {
+  impl_->context->make_current();
+  impl_->programs.erase(Impl::program_key(shaders));
 }
 
 const DriverInfo& GlRenderer::driver() const { return impl_->context->driver(); }

@@ -101,6 +101,9 @@ class GlRenderer {
   // Compiles and links the pair for later renders (kept like theirs), or
   // throws ShaderError: a shader's errors without drawing anything.
   void compile(const ShaderPair& shaders);
+  // Deletes the pair's linked program, if kept: a caller that renders many
+  // one-off programs (sheen mutate's mutants) keeps the cache small.
+  void forget(const ShaderPair& shaders);
 
   const DriverInfo& driver() const;
   double context_ms() const;  // time spent creating the context
