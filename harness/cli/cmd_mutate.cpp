@@ -71,6 +71,7 @@ int run_mutate(const MutateCommandOptions& c, std::ostream& out) {
   o.glsl_dir = c.glsl_dir;
   o.roots = c.roots;
   o.ignore_envelope = c.no_envelope;
+  check_task_names(o);
   const fs::path dir = c.out;
   make_output_dir(dir);
   const MutateRun run = run_mutants(o, out);

@@ -62,9 +62,6 @@ struct MutantJob {
 
 std::vector<TargetWork> selected_targets(const MutateOptions& o) {
   const std::vector<MutationTarget> all = mutation_targets(o.glsl_dir, o.roots.scenes);
-  for (const std::string& entry : o.tasks)
-    if (std::none_of(all.begin(), all.end(), [&](const MutationTarget& t) { return names_target(entry, t); }))
-      throw Error(ExitCode::usage, fmt::format("--tasks {}: no such task (e.g. 02, 02_diffuse, torus.vert)", entry));
   std::vector<TargetWork> work;
   for (const MutationTarget& target : all) {
     if (!o.tasks.empty() &&
@@ -172,6 +169,13 @@ References reference_jobs(const std::vector<TargetWork>& targets) {
 }
 
 }  // namespace
+
+void check_task_names(const MutateOptions& o) {
+  const std::vector<MutationTarget> all = mutation_targets(o.glsl_dir, o.roots.scenes);
+  for (const std::string& entry : o.tasks)
+    if (std::none_of(all.begin(), all.end(), [&](const MutationTarget& t) { return names_target(entry, t); }))
+      throw Error(ExitCode::usage, fmt::format("--tasks {}: no such task (e.g. 02, 02_diffuse, torus.vert)", entry));
+}
 
 MutateRun run_mutants(const MutateOptions& o, std::ostream& progress) {
   const auto start = std::chrono::steady_clock::now();

@@ -66,8 +66,11 @@ struct MutateRun {
   double seconds = 0.0;
 };
 
-// progress: a line now and then. Error(usage) for a --tasks entry that names
-// no target; Error(no_context) without a GL context.
+// Error(usage) for a --tasks entry that names no target (before anything
+// is rendered or written).
+void check_task_names(const MutateOptions& options);
+// progress: a line now and then. Entries of options.tasks that name no
+// target select nothing. Error(no_context) without a GL context.
 MutateRun run_mutants(const MutateOptions& options, std::ostream& progress);
 
 }  // namespace sheen

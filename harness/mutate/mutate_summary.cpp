@@ -23,7 +23,7 @@ std::string rate_row(const KillRate& r) {
 }
 
 std::string rate_table(const std::string& title, const std::vector<KillRate>& rates, const KillRate& all) {
-  std::string s = fmt::format("### Per {}\n\n| {} | mutants | not compiling | equivalent | killed / non-equivalent "
+  std::string s = fmt::format("#### Per {}\n\n| {} | mutants | not compiling | equivalent | killed / non-equivalent "
                               "| killed / visible | median FAIL fraction (visible) |\n|---|---|---|---|---|---|---|\n",
                               title, title);
   for (const KillRate& r : rates) s += rate_row(r);
@@ -34,7 +34,7 @@ std::string goal_table(const KillRate& all) {
   const bool kill_met = all.visible > 0 && all.visible_kill_rate() >= kGoalVisibleKillRate;
   const bool spread_met = all.visible > 0 && all.median_fail_fraction >= kGoalMedianFailFraction;
   return fmt::format(
-      "### Goal (issue 17, point 4)\n\n| measure | measured | goal | met |\n|---|---|---|---|\n"
+      "#### Goal (issue 17, point 4)\n\n| measure | measured | goal | met |\n|---|---|---|---|\n"
       "| visible non-equivalent mutants (max >= 8/255 on >= 100 pixels of a scene) that FAIL at least one scene "
       "| {} | >= {:.0f}% | {} |\n"
       "| median fraction of its task's scenes a visible mutant FAILs | {:.2f} | >= {:.2f} | {} |\n\n",
@@ -55,7 +55,7 @@ std::string survivors_table(const std::vector<MutantOutcome>& mutants) {
   std::stable_sort(survivors.begin(), survivors.end(), [](const MutantOutcome* a, const MutantOutcome* b) {
     return most_visible_pixels(*a) > most_visible_pixels(*b);
   });
-  std::string s = fmt::format("### Visible mutants that no scene FAILs ({}; the {} most visible)\n\n", survivors.size(),
+  std::string s = fmt::format("#### Visible mutants that no scene FAILs ({}; the {} most visible)\n\n", survivors.size(),
                               std::min(survivors.size(), kListedSurvivors));
   if (survivors.empty()) return s + "None.\n\n";
   s += "| mutant | operator | line | mutation | largest change (1/255) | visible pixels | PASS / WARN |\n"
@@ -86,7 +86,7 @@ std::string reference_line(const MutateRun& run) {
 std::string mutate_summary(const MutateRun& run, const std::string& command) {
   const KillRate all = overall_kill_rate(run.mutants);
   std::ostringstream s;
-  s << "## Mutation benchmark\n\n";
+  s << "### Mutation benchmark\n\n";
   s << fmt::format("`{}`: {} mutants of {} targets in {:.0f} s; {}.\n\n", command, run.mutants.size(), run.targets,
                    run.seconds, machine_line(run.driver));
   s << reference_line(run) << goal_table(all);
