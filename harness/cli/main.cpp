@@ -19,7 +19,7 @@ struct Subcommand {
 };
 
 // In the order `sheen --help` lists them.
-constexpr std::array<Subcommand, 8> kSubcommands{{
+constexpr std::array<Subcommand, 9> kSubcommands{{
     {"render", sheen::cli::add_render_command},
     {"assets", sheen::cli::add_assets_command},
     {"diff", sheen::cli::add_diff_command},
@@ -28,13 +28,14 @@ constexpr std::array<Subcommand, 8> kSubcommands{{
     {"grade", sheen::cli::add_grade_command},
     {"bench", sheen::cli::add_bench_command},
     {"stress", sheen::cli::add_stress_command},
+    {"mutate", sheen::cli::add_mutate_command},
 }};
 
 // Only the parser that this command line uses is built: the subcommand named
 // by the first argument (the app has no options of its own but --help and
 // --version), none for --version, every one otherwise (--help, no
 // subcommand, a misspelt one), so that help and errors list them all.
-// Building all eight parsers was most of sheen's own start-up
+// Building every parser was most of sheen's own start-up
 // (docs/benchmarks.md, "Start-up").
 void add_subcommands(CLI::App& app, int argc, char** argv, int& exit_code) {
   const char* first = argc > 1 ? argv[1] : "";

@@ -2,7 +2,7 @@
 # must still be found by name, --help must still list all of them, and
 # --version, a misspelt subcommand and a missing one must answer as before.
 . "$(dirname "$0")/lib/hostile.bash"
-subcommands=(render assets diff golden check grade bench stress)
+subcommands=(render assets diff golden check grade bench stress mutate)
 expect_exit 0 "$SHEEN" --version
 expect_output "^sheen [0-9]+\.[0-9]+\.[0-9]+$"
 expect_exit 0 "$SHEEN" --help
