@@ -30,7 +30,7 @@ struct MutateCommandOptions {
   int sample = 1;
   std::string out = "out/mutate";
   std::string gpu = "surfaceless";
-  std::string glsl_dir = std::string(kSourceDir) + "/glsl";
+  std::string glsl_dir = data_path("glsl").string();
   GoldenRoots roots;
   bool no_envelope = false;
   std::string gnuplot = "gnuplot";

@@ -16,7 +16,7 @@
 #include "mutate/mutation.h"
 #include "mutate/mutation_target.h"
 #include "mutate/picture_effect.h"
-#include "util/source_dir.h"
+#include "util/data_dir.h"
 
 namespace sheen {
 
@@ -26,7 +26,7 @@ struct MutateOptions {
   int jobs = 1;                               // worker threads, one GL context each
   int sample = 1;                             // every k-th mutant of the selection
   GpuSelection gpu;
-  std::filesystem::path glsl_dir = std::filesystem::path(kSourceDir) / "glsl";
+  std::filesystem::path glsl_dir = data_path("glsl");
   GoldenRoots roots;
   AssetOptions assets;
   bool ignore_envelope = false;               // as check --no-envelope
