@@ -23,8 +23,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
   add_scene_options(*cmd, *options);
   add_gpu_options(*cmd, *options);
   cmd->add_option("--renderer", options->renderer,
-                  "gpu (EGL + OpenGL), cpu (the raster reference) or exact (ray-traced torus)")
-      ->check(CLI::IsMember({"gpu", "cpu", "exact"}))
+                  "gpu (EGL + OpenGL), cpu (the raster reference), plain (the same, one scalar quad at a time) "
+                  "or exact (ray-traced torus)")
+      ->check(CLI::IsMember({"gpu", "cpu", "plain", "exact"}))
       ->capture_default_str();
   cmd->add_option("--samples", options->samples, "--renderer exact: N x N samples per pixel")
       ->check(CLI::Range(1, kMaxExactSamplesPerAxis))

@@ -7,6 +7,7 @@
 #include <climits>
 
 #include "cpu/cpu_renderer.h"
+#include "cpu/plain/plain_renderer.h"
 #include "exact/exact_renderer.h"
 #include "golden/check_report.h"
 #include "image/image_io.h"
@@ -191,6 +192,14 @@ int render_reference(const RenderJobOptions& options, std::vector<Scene>& scenes
   return render_on_cpu(options, scenes, keys, "cpu reference", render, out);
 }
 
+// The plain reference (docs/reference.md, "The plain path"): the raster
+// reference's picture, bit for bit, one scalar quad at a time.
+int render_plain_reference(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
+  const nlohmann::json keys = {{"renderer", "plain"}, {"reference_version", kCpuReferenceVersion}};
+  auto render = [](const Scene& scene, AssetLibrary& assets) { return render_plain(scene, assets); };
+  return render_on_cpu(options, scenes, keys, "plain reference", render, out);
+}
+
 // The exact reference (docs/reference.md, "The exact renderer"): float RGBA,
 // quantised only when written as PNG.
 int render_exact_job(const RenderJobOptions& options, std::vector<Scene>& scenes, std::ostream& out) {
@@ -209,6 +218,7 @@ int render_exact_job(const RenderJobOptions& options, std::vector<Scene>& scenes
 int run_render_job(const RenderJobOptions& options, std::ostream& out) {
   std::vector<Scene> scenes = load_scenes(options);
   if (options.renderer == "cpu") return render_reference(options, scenes, out);
+  if (options.renderer == "plain") return render_plain_reference(options, scenes, out);
   if (options.renderer == "exact") return render_exact_job(options, scenes, out);
   return render_gpu(options, scenes, out);
 }

@@ -19,13 +19,17 @@ namespace {
 // int64 overflow in the edge functions (rasterizer.h).
 constexpr int kMaxViewport = 16384;
 
-void check_scene(const Scene& scene) {
+}  // namespace
+
+void check_cpu_viewport(const Scene& scene) {
   const std::string where = scene.file.empty() ? std::string("SCENE") : scene.file.string();
   if (scene.width < 1 || scene.height < 1 || scene.width > kMaxViewport || scene.height > kMaxViewport) {
     throw Error(ExitCode::input, where + ": width and height must be 1.." + std::to_string(kMaxViewport) +
                                      " for the CPU reference");
   }
 }
+
+namespace {
 
 int thread_count(const CpuRenderOptions& options) {
   return options.threads > 0 ? options.threads : hardware_threads();
@@ -34,7 +38,7 @@ int thread_count(const CpuRenderOptions& options) {
 }  // namespace
 
 ImageF render_cpu(const Scene& scene, AssetLibrary& assets, const CpuRenderOptions& options) {
-  check_scene(scene);
+  check_cpu_viewport(scene);
   const SceneFrame frame = make_scene_frame(scene);
   std::vector<cpu::DrawState> draws = cpu::make_draws(scene, frame, assets, options.variant);
 

@@ -31,6 +31,10 @@ struct CpuRenderOptions {
 // Bump it whenever a change can alter any output pixel.
 inline constexpr const char* kCpuReferenceVersion = "2";
 
+// Error(ExitCode::input) unless the scene's viewport is 1..16384 pixels a
+// side (the snapped guard band then keeps the int64 edge functions exact).
+void check_cpu_viewport(const Scene& scene);
+
 // Renders scene with the twins of scene.vertex_shader / scene.fragment_shader
 // (by file name: "torus.vert", "06_bump_lit.frag", ...). Error(ExitCode::input)
 // for a shader that has no twin. Returns RGBA, row 0 = top; PNG scenes are

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpu/plain/quad_texture_calls.h"
 #include "cpu/quad_sampler.h"
 #include "cpu/texture_sampler.h"
 
@@ -58,6 +59,7 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) 
   const auto u = static_cast<std::size_t>(unit);
   const MipChain* mips = u < textures_->unit2d.size() ? textures_->unit2d[u] : nullptr;
   if (mips == nullptr) fail("2D texture unit not bound");
+  if (sampler_ == Sampler::plain) return plain::texture_2d_fragments(*mips, st, fragments, derivative_scale_, model_);
   // One level of detail serves the four fragments.
   const Image8& level0 = mips->levels[0];
   std::array<double, kQuads> lambda{};
@@ -78,6 +80,8 @@ QuadColor QuadTextures::texture2D(int unit, const QuadCoord2& st, int channels) 
 QuadColor QuadTextures::textureCube(int /*unit*/, const QuadCoord3& direction, int channels) {
   const unsigned fragments = next_call_fragments();
   if (textures_->cube == nullptr) fail("cube map unit not bound");  // the only cube unit
+  if (sampler_ == Sampler::plain)
+    return plain::texture_cube_fragments(*textures_->cube, direction, fragments, derivative_scale_, model_);
   const QuadCoord3 dx = quad_ddx_lanes(direction, derivative_scale_);
   const QuadCoord3 dy = quad_ddy_lanes(direction, derivative_scale_);
   return sample_cube_quad(*textures_->cube, direction, dx, dy, fragments, model_, channels);

@@ -47,7 +47,13 @@ inline unsigned derivative_fragments(unsigned shaded) {
 
 class QuadTextures {
  public:
-  explicit QuadTextures(TextureModel model = TextureModel::exact) : model_(model) {}
+  // Which sampler serves the calls: the lanes' (quad_sampler.h, the fast
+  // path's) or the plain one, one fragment at a time (plain/quad_texture_calls.h:
+  // the plain reference and the exact renderer). Their results are the same bits.
+  enum class Sampler { lanes, plain };
+
+  explicit QuadTextures(TextureModel model = TextureModel::exact, Sampler sampler = Sampler::lanes)
+      : model_(model), sampler_(sampler) {}
 
   void bind(const BoundTextures* textures) { textures_ = textures; }
   // The four fragments sit one pixel apart unless told otherwise: the exact
@@ -77,6 +83,7 @@ class QuadTextures {
   unsigned next_call_fragments();
 
   TextureModel model_;
+  Sampler sampler_;
   double derivative_scale_ = 1.0;
   const BoundTextures* textures_ = nullptr;
   unsigned shaded_ = 0;

@@ -68,7 +68,10 @@ ImageF render_exact(const Scene& scene, AssetLibrary& assets, const ExactRenderO
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
-    cpu::QuadTextures textures;  // TextureModel::exact, as the goldens
+    // TextureModel::exact, as the goldens, through the plain sampler: the
+    // fast path's lanes (quad_sampler.h) are not used, so a bug there shows
+    // as raster-vs-exact disagreement.
+    cpu::QuadTextures textures(TextureModel::exact, cpu::QuadTextures::Sampler::plain);
     try {
       for (int row = next++; row < image.height; row = next++) render_row(exact_scene, options, row, image, textures);
     } catch (...) {

@@ -2,15 +2,15 @@
 
 #include <array>
 
-#include "cpu/quad_shading.h"
+#include "cpu/plain/fragment_quad.h"
 
 namespace sheen::exact {
 namespace {
 
-using Varyings = std::array<double, cpu::kMaxVaryings>;
+using Varyings = cpu::plain::FragmentVaryings;
 
 // Fragment 3 of a quad feeds no derivative (coarse differences use 0, 1 and
-// 2, quad_textures.h), so lane 3 repeats lane 0; lane 0 is the sample.
+// 2, quad_textures.h), so it repeats fragment 0; fragment 0 is the sample.
 constexpr unsigned kCentreFragment = 0x1;
 
 Varyings vertex_varyings(const cpu::DrawState& draw, const glm::dvec3& attribute) {
@@ -19,31 +19,18 @@ Varyings vertex_varyings(const cpu::DrawState& draw, const glm::dvec3& attribute
   return v.varyings;
 }
 
-// The quad's fragments 0, 1, 2 (and 0 again as 3) as lanes.
-cpu::QuadVaryings quad_varyings(const Varyings& centre, const Varyings& right, const Varyings& up) {
-  cpu::QuadVaryings q;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    for (int h = 0; h < cpu::kQuads; ++h) {  // every quad of the lanes alike
-      q[i][h * cpu::kQuadLanes] = centre[i], q[i][h * cpu::kQuadLanes + 1] = right[i];
-      q[i][h * cpu::kQuadLanes + 2] = up[i], q[i][h * cpu::kQuadLanes + 3] = centre[i];
-    }
-  }
-  return q;
-}
-
 glm::dvec4 shade_hit(const ExactScene& scene, const SurfaceHit& hit, double x, double y, double step,
                      cpu::QuadTextures& textures) {
   const cpu::DrawState& draw = scene.draw(hit.surface);
   const Varyings centre = vertex_varyings(draw, hit.attribute);
   const bool samples = draw.fragment->samplers != 0;
-  // Without texture calls the helpers change nothing: lanes 1 and 2 repeat the centre.
-  const cpu::QuadVaryings v =
-      samples ? quad_varyings(centre, vertex_varyings(draw, scene.helper_attribute(hit, x + step, y)),
-                              vertex_varyings(draw, scene.helper_attribute(hit, x, y + step)))
-              : quad_varyings(centre, centre, centre);
+  // Without texture calls the helpers change nothing: fragments 1 and 2 repeat the centre.
+  const std::array<Varyings, 4> quad =
+      samples ? std::array<Varyings, 4>{centre, vertex_varyings(draw, scene.helper_attribute(hit, x + step, y)),
+                                        vertex_varyings(draw, scene.helper_attribute(hit, x, y + step)), centre}
+              : std::array<Varyings, 4>{centre, centre, centre, centre};
   textures.set_derivative_scale(1.0 / step);
-  const cpu::glsl_quad::vec4 c = cpu::run_fragment_twin(draw, v, kCentreFragment, textures);
-  return {c.x[0], c.y[0], c.z[0], c.w[0]};
+  return cpu::plain::run_twin_on_quad(draw, quad, kCentreFragment, textures)[0];
 }
 
 double clamp_unit(double c) { return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0; }  // NaN -> 0
