@@ -42,11 +42,9 @@ std::map<std::string, std::vector<fs::path>> golden_scenes_by_task() {
   return tasks;
 }
 
-std::vector<std::string> task_names() {
-  std::vector<std::string> names;
-  for (const auto& [task, scenes] : golden_scenes_by_task()) names.push_back(task);
-  return names;
-}
+// The tasks, fixed here so that listing the tests reads no file
+// (PlainPath.CoversEveryGolden checks that the goldens' tasks are these).
+const std::vector<std::string> kTasks = {"00", "01", "02", "03", "04", "05", "06", "07", "08", "09"};
 
 // Every pixel's float bits (the 8-bit values k / 255 of PNG scenes, the
 // floats of EXR scenes).
@@ -65,7 +63,7 @@ void expect_same_bits(const ImageF& fast, const ImageF& plain, const fs::path& s
 class PlainPathTask : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PlainPathTask, BitIdenticalToTheFastPathOnEveryGoldenScene) {
-  const std::vector<fs::path> scenes = golden_scenes_by_task().at(GetParam());
+  const std::vector<fs::path> scenes = golden_scenes_by_task()[GetParam()];
   ASSERT_FALSE(scenes.empty());
   AssetLibrary assets;
   for (const fs::path& file : scenes) {
@@ -74,14 +72,16 @@ TEST_P(PlainPathTask, BitIdenticalToTheFastPathOnEveryGoldenScene) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Goldens, PlainPathTask, ::testing::ValuesIn(task_names()),
+INSTANTIATE_TEST_SUITE_P(Goldens, PlainPathTask, ::testing::ValuesIn(kTasks),
                          [](const ::testing::TestParamInfo<std::string>& task) { return "task" + task.param; });
 
 TEST(PlainPath, CoversEveryGolden) {
   std::size_t scenes = 0;
   for (const auto& [task, files] : golden_scenes_by_task()) scenes += files.size();
   EXPECT_EQ(scenes, 91u);
-  EXPECT_EQ(task_names().size(), 10u);  // tasks 00 to 09
+  std::vector<std::string> tasks;
+  for (const auto& [task, files] : golden_scenes_by_task()) tasks.push_back(task);
+  EXPECT_EQ(tasks, kTasks);
 }
 
 // The envelope's texture models and a grading variant, on small pictures
