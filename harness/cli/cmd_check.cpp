@@ -13,6 +13,7 @@
 #include "golden/golden_paths.h"
 #include "golden/golden_store.h"
 #include "image/image_io.h"
+#include "report/check_junit.h"
 
 namespace sheen::cli {
 namespace {
@@ -24,6 +25,7 @@ struct CheckOptions {
   std::string out = "out/check";
   GoldenRoots roots;
   bool no_envelope = false;  // judge without the goldens' tolerance envelopes
+  std::string junit;         // --junit: JUnit XML here ("" none)
 };
 
 struct CheckContext {
@@ -130,6 +132,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
   bool passed = true;
   for (const auto& c : checks) passed = passed && c.verdict != Verdict::fail;
   write_json_file(fs::path(o.out) / "results.json", {{"driver", driver}, {"passed", passed}, {"scenes", results}});
+  if (!o.junit.empty()) write_junit_file(o.junit, "sheen check", {check_junit_suite(checks, o.out)});
   print_outcome(o, checks, out);
   return passed ? 0 : 1;
 }
@@ -147,6 +150,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder that golden/ mirrors")->capture_default_str();
   cmd->add_flag("--no-envelope", o->no_envelope,
                 "Ignore the goldens' tolerance envelopes (docs/tolerances.md): today's fixed thresholds only");
+  cmd->add_option("--junit", o->junit, "Also write JUnit XML here: one testcase per scene (docs/deploy.md)");
   add_shader_options(*cmd, o->job);
   add_gpu_options(*cmd, o->job);
   cmd->callback([o, &exit_code] { exit_code = run_check(*o, std::cout); });

@@ -71,6 +71,8 @@ ChildLimits grade_limits(const GradeCommand& c, int jobs) {
 }
 
 int run_grade_command(const GradeCommand& c) {
+  if (!c.merge.empty() && !c.o.junit_file.empty())
+    throw sheen::Error(ExitCode::usage, "--junit: not with --merge (give it to each shard)");
   if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
   if (c.dirs.empty()) throw sheen::Error(ExitCode::usage, "grade: give a submission folder (or --merge DIR...)");
   GradeOptions base = c.o;
@@ -90,6 +92,8 @@ int run_grade_command(const GradeCommand& c) {
   b.base = base;
   b.base.limits = grade_limits(c, c.jobs);
   b.csv = c.csv;
+  b.junit = c.o.junit_file;
+  b.base.junit_file.clear();  // one file for the batch, not one per submission
   b.jobs = c.jobs;
   if (!c.shard.empty()) b.shard = parse_shard(c.shard);
   b.progress = isatty(STDERR_FILENO) != 0;
@@ -120,6 +124,8 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--json", o->json_file, "Also write the JSON result to this file (--merge: the combined JSON)");
   cmd->add_option("--gradescope", o->gradescope_file, "Also write Gradescope's results.json here");
   cmd->add_option("--html", o->html_file, "The HTML report (default OUT/report.html)");
+  cmd->add_option("--junit", o->junit_file,
+                  "Also write JUnit XML here: a testcase per task and per task-scene (docs/deploy.md)");
   cmd->add_option("--csv", c->csv, "Many submissions: the CSV (default OUT/grades.csv)");
   cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based)");

@@ -19,6 +19,7 @@
 #include "grade/interrupt.h"
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
+#include "report/grade_junit.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -182,10 +183,12 @@ int run_grade_batch(const BatchOptions& o, std::ostream& out) {
   grade_all(subs, o.jobs, progress);
   const bool interrupted = !std::all_of(subs.begin(), subs.end(), finished);
   nlohmann::json entries = nlohmann::json::array();
+  std::vector<JunitSuite> suites;
   ScoreFiles files;
   for (const auto& s : subs) {
     if (!finished(s)) continue;
     write_grade_outputs(s.options, s.report, files);
+    suites.push_back(grade_junit_suite(names[s.position - 1], s.report, grade_images_folder(s.options)));
     entries.push_back({{"position", s.position}, {"dir", s.options.dir.string()},
                        {"name", names[s.position - 1]}, {"grade", grade_json(s.report)}});
     out << fmt::format("{:>6.1f}  {}\n", total_score(s.report), s.options.dir.string());
@@ -193,6 +196,7 @@ int run_grade_batch(const BatchOptions& o, std::ostream& out) {
   nlohmann::json doc = grades_doc(o.shard, o.dirs.size(), entries);
   if (interrupted) note_interruption(doc, subs, root / "grades.json");
   write_grades(root, o.csv, "", doc, files);
+  if (!o.junit.empty()) files.write(o.junit, junit_xml("sheen grade", suites));
   files.keep();
   out << fmt::format("graded {} of {} submissions (shard {}/{}); results in {}\n", entries.size(), o.dirs.size(),
                      o.shard.index, o.shard.count, (root / "grades.json").string());

@@ -25,6 +25,7 @@ struct BatchOptions {
   std::vector<std::filesystem::path> dirs;  // in the order given
   GradeOptions base;                        // limits, roots, strict, gpu, self; base.out = the root
   std::string csv;                          // default OUT/grades.csv
+  std::string junit;                        // --junit: one testsuite per submission ("" none)
   int jobs = 1;                             // task children at once
   Shard shard;
   bool progress = false;                    // "graded 3/120 submissions" on stderr

@@ -11,6 +11,7 @@
 #include "grade/interrupt.h"
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
+#include "report/grade_junit.h"
 #include "util/error.h"
 #include "grade/task_score.h"
 
@@ -174,6 +175,9 @@ void write_grade_outputs(const GradeOptions& o, const GradeReport& report, Score
   files.write(folder / "grade.json", grade_json_text(doc));
   if (!o.json_file.empty()) files.write(o.json_file, grade_json_text(doc));
   if (!o.gradescope_file.empty()) files.write(o.gradescope_file, grade_json_text(gradescope_json(report)));
+  if (!o.junit_file.empty())
+    files.write(o.junit_file,
+                junit_xml("sheen grade", {grade_junit_suite(report.submission, report, grade_images_folder(o))}));
   const fs::path html = o.html_file.empty() ? folder / "report.html" : fs::path(o.html_file);
   files.write(html, grade_html(report, {grade_images_folder(o), o.roots}));
 }

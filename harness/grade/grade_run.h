@@ -20,6 +20,7 @@ struct GradeOptions {
   std::string json_file;       // --json: the result also here ("" none)
   std::string gradescope_file;  // --gradescope: Gradescope's results.json ("" none)
   std::string html_file;       // --html: default OUT/report.html
+  std::string junit_file;      // --junit: JUnit XML (report/grade_junit.h; "" none)
   bool strict = false;         // no leniency
   ChildLimits limits;
   GoldenRoots roots;
@@ -56,7 +57,7 @@ TaskGrade grade_submission_task(const GradeOptions& options, int task);
 // torus.vert passes.
 std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name);
 
-// OUT/grade.json, the HTML report, and --json / --gradescope when given,
+// OUT/grade.json, the HTML report, and --json / --gradescope / --junit when given,
 // through `files` (all or none).
 void write_grade_outputs(const GradeOptions& options, const GradeReport& report, ScoreFiles& files);
 

@@ -8,19 +8,21 @@
 
 namespace sheen {
 
+std::string scene_failure_text(const SceneGrade& s) {
+  std::string text =
+      fmt::format("max_error {:.4f}, {} pixels failing, {} non-finite", s.max_error, s.failing, s.nonfinite);
+  if (s.deviation) text += "; " + deviation_text(*s.deviation);
+  return s.reason.empty() ? text : text + "; " + s.reason;
+}
+
 std::string gradescope_output(const TaskGrade& t) {
   std::string text =
       fmt::format("status: {}\nleniency: {}\nvariant: {}\n", task_status_name(t.status), t.leniency, t.variant);
   if (!t.reason.empty()) text += "reason: " + t.reason + "\n";
   if (t.blame) text += blame_text(t) + "\n";
   if (t.deduction) text += deduction_text(t) + "\n";
-  for (const auto& s : t.scenes) {
-    if (scene_passes(s)) continue;
-    text += fmt::format("failing scene {}: max_error {:.4f}, {} pixels failing, {} non-finite", s.scene,
-                        s.max_error, s.failing, s.nonfinite);
-    if (s.deviation) text += "; " + deviation_text(*s.deviation);
-    text += s.reason.empty() ? "\n" : "; " + s.reason + "\n";
-  }
+  for (const auto& s : t.scenes)
+    if (!scene_passes(s)) text += "failing scene " + s.scene + ": " + scene_failure_text(s) + "\n";
   if (!t.log.empty()) text += "compile log:\n" + t.log + (t.log.ends_with('\n') ? "" : "\n");
   return plain_text(text);
 }

@@ -22,4 +22,8 @@ nlohmann::json gradescope_json(const GradeReport& report);
 // plain_text (no control characters: the log quotes the student's file).
 std::string gradescope_output(const TaskGrade& task);
 
+// A failing scene's one line: "max_error 0.2510, 812 pixels failing, 0
+// non-finite; 25% of the torus off, ...; REASON" (also JUnit's failure message).
+std::string scene_failure_text(const SceneGrade& scene);
+
 }  // namespace sheen
