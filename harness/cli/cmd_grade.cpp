@@ -15,6 +15,7 @@
 #include "grade/grade_task.h"
 #include "grade/interrupt.h"
 #include "grade/rubric.h"
+#include "grade/shard_environment.h"
 #include "util/error.h"
 #include "util/malloc_policy.h"
 
@@ -95,7 +96,7 @@ int run_grade_command(const GradeCommand& c) {
   b.junit = c.o.junit_file;
   b.base.junit_file.clear();  // one file for the batch, not one per submission
   b.jobs = c.jobs;
-  if (!c.shard.empty()) b.shard = parse_shard(c.shard);
+  if (!c.shard.empty()) b.shard = resolve_shard(c.shard);
   b.progress = isatty(STDERR_FILENO) != 0;
   return run_grade_batch(b, std::cout);
 }
@@ -128,7 +129,7 @@ void add_grade_command(CLI::App& app, int& exit_code) {
                   "Also write JUnit XML here: a testcase per task and per task-scene (docs/deploy.md)");
   cmd->add_option("--csv", c->csv, "Many submissions: the CSV (default OUT/grades.csv)");
   cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
-  cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based)");
+  cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based; auto or auto/N: from Slurm, Kubernetes or GNU parallel)");
   cmd->add_option("--merge", c->merge, "Join these shard result folders into one CSV and JSON")->expected(1, -1);
   cmd->add_option("--timeout", c->timeout, "CPU seconds a task may use before it is killed (at most 3600)")
       ->type_name("S")
