@@ -64,5 +64,6 @@ set_tests_properties(stress/suite PROPERTIES LABELS stress ENVIRONMENT "LIBGL_AL
 
 # Hostile input, faults and load (docs/reliability.md).
 add_subdirectory(hostile)
+add_subdirectory(deploy)
 # The libFuzzer harnesses, built with clang in build/fuzz (tests/fuzz/).
 add_subdirectory(fuzz)
