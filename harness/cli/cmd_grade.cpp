@@ -124,6 +124,8 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "Folder for grade.json (default out/grade/<dir name>; many: out/grade)");
   cmd->add_option("--json", o->json_file, "Also write the JSON result to this file (--merge: the combined JSON)");
   cmd->add_option("--gradescope", o->gradescope_file, "Also write Gradescope's results.json here");
+  cmd->add_flag("--gradescope-pictures", o->gradescope_pictures,
+                "Gradescope's top-level output as HTML with the pictures of each failing task (docs/deploy.md)");
   cmd->add_option("--html", o->html_file, "The HTML report (default OUT/report.html)");
   cmd->add_option("--junit", o->junit_file,
                   "Also write JUnit XML here: a testcase per task and per task-scene (docs/deploy.md)");

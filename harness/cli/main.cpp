@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   sheen::cli::add_golden_command(app, exit_code);
   sheen::cli::add_check_command(app, exit_code);
   sheen::cli::add_grade_command(app, exit_code);
+  sheen::cli::add_autograder_command(app, exit_code);
   sheen::cli::add_bench_command(app, exit_code);
   sheen::cli::add_stress_command(app, exit_code);
   try {

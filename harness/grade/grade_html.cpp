@@ -146,6 +146,10 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
+std::string scene_pictures_html(const HtmlSources& src, int task, const std::string& scene) {
+  return scene_pictures(src, task, scene, false);
+}
+
 std::string grade_html(const GradeReport& report, const HtmlSources& src) {
   const std::string name = html_escape(report.submission);
   std::string html = fmt::format(fmt::runtime(kHead), "sheen grade: " + name);

@@ -25,4 +25,8 @@ std::string html_escape(std::string_view text);
 
 std::string grade_html(const GradeReport& report, const HtmlSources& sources);
 
+// One scene's pictures as the report shows them (expected, the student's,
+// the error mask; data URIs), "" if the child saved none of that scene.
+std::string scene_pictures_html(const HtmlSources& sources, int task, const std::string& scene);
+
 }  // namespace sheen

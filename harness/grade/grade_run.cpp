@@ -174,12 +174,15 @@ void write_grade_outputs(const GradeOptions& o, const GradeReport& report, Score
   make_output_dir(folder);
   files.write(folder / "grade.json", grade_json_text(doc));
   if (!o.json_file.empty()) files.write(o.json_file, grade_json_text(doc));
-  if (!o.gradescope_file.empty()) files.write(o.gradescope_file, grade_json_text(gradescope_json(report)));
+  const HtmlSources pictures{grade_images_folder(o), o.roots};
+  if (!o.gradescope_file.empty())
+    files.write(o.gradescope_file, grade_json_text(o.gradescope_pictures ? gradescope_json(report, pictures)
+                                                                          : gradescope_json(report)));
   if (!o.junit_file.empty())
     files.write(o.junit_file,
                 junit_xml("sheen grade", {grade_junit_suite(report.submission, report, grade_images_folder(o))}));
   const fs::path html = o.html_file.empty() ? folder / "report.html" : fs::path(o.html_file);
-  files.write(html, grade_html(report, {grade_images_folder(o), o.roots}));
+  files.write(html, grade_html(report, pictures));
 }
 
 int run_grade(const GradeOptions& o, std::ostream& out) {

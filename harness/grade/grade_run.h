@@ -19,6 +19,7 @@ struct GradeOptions {
   std::string out;             // default out/grade/<dir name>
   std::string json_file;       // --json: the result also here ("" none)
   std::string gradescope_file;  // --gradescope: Gradescope's results.json ("" none)
+  bool gradescope_pictures = false;  // --gradescope-pictures: its top-level output as HTML with pictures
   std::string html_file;       // --html: default OUT/report.html
   std::string junit_file;      // --junit: JUnit XML (report/grade_junit.h; "" none)
   bool strict = false;         // no leniency

@@ -1,5 +1,7 @@
 #include "grade/gradescope.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "grade/plain_text.h"
@@ -35,13 +37,28 @@ nlohmann::json gradescope_json(const GradeReport& report) {
                      {"score", t.score},
                      {"max_score", 10.0},
                      {"output", gradescope_output(t)},
-                     {"output_format", kGradescopeOutputFormat}});
+                     {"output_format", kGradescopeOutputFormat},
+                     {"visibility", "visible"}});
   }
   // Gradescope shows the top-level output above the tests: the rule, and
   // each fault named once for the submission.
   std::string output = "score rule: " + report.score_rule + "\n";
   for (const auto& f : submission_faults(report)) output += fault_text(f, report) + "\n";
-  return {{"score", total_score(report)}, {"output", output}, {"tests", tests}};
+  return {{"score", total_score(report)}, {"output", output}, {"visibility", "visible"}, {"tests", tests}};
+}
+
+nlohmann::json gradescope_json(const GradeReport& report, const HtmlSources& pictures) {
+  nlohmann::json doc = gradescope_json(report);
+  std::string html = "<pre>" + html_escape(plain_text(doc["output"].get<std::string>())) + "</pre>\n";
+  for (const auto& t : report.tasks) {
+    const auto failing = std::find_if(t.scenes.begin(), t.scenes.end(), [](const auto& s) { return !scene_passes(s); });
+    if (t.status == TaskStatus::pass || failing == t.scenes.end()) continue;
+    const std::string figures = scene_pictures_html(pictures, t.task, failing->scene);
+    if (!figures.empty()) html += fmt::format("<h3>Task {}: {}</h3>\n{}", t.task, html_escape(failing->scene), figures);
+  }
+  doc["output"] = html;
+  doc["output_format"] = "html";
+  return doc;
 }
 
 }  // namespace sheen

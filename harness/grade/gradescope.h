@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grade/grade_html.h"
 #include "grade/grade_report.h"
 
 namespace sheen {
@@ -13,9 +14,16 @@ namespace sheen {
 // "simple_format" and "ansi"; "text" shows it as it is, nothing interpreted.
 inline constexpr const char* kGradescopeOutputFormat = "text";
 
-// {"score": total, "tests": [{"name": "Task N: NN_x.frag", "score", "max_score": 10,
-// "output": gradescope_output(task), "output_format": "text"}, ...]}.
+// {"score": total, "output", "visibility": "visible", "tests": [{"name": "Task N:
+// NN_x.frag", "score", "max_score": 10, "output": gradescope_output(task),
+// "output_format": "text", "visibility": "visible"}, ...]}.
 nlohmann::json gradescope_json(const GradeReport& report);
+
+// The same, and the top-level output as HTML ("output_format": "html"): its
+// text in <pre>, then for each task that did not pass the pictures of its
+// first failing scene that the child saved (sources.images), as the HTML
+// report shows them (`sheen grade --gradescope-pictures`).
+nlohmann::json gradescope_json(const GradeReport& report, const HtmlSources& pictures);
 
 // The text a student reads under a test: status, leniency, reason, every
 // failing scene with its metrics, and the compile log if there is one;

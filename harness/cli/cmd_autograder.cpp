@@ -1,0 +1,26 @@
+// sheen autograder --out DIR: Gradescope's autograder bundle
+// (report/autograder_bundle.h; docs/deploy.md, "Gradescope").
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "report/autograder_bundle.h"
+#include "util/source_dir.h"
+
+namespace sheen::cli {
+
+void add_autograder_command(CLI::App& app, int& exit_code) {
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "autograder", "Write Gradescope's autograder bundle (setup.sh, run_autograder, the source tree to build)");
+  cmd->add_option("--out", *out, "The bundle's folder (new or empty); zip its contents for Gradescope")->required();
+  cmd->callback([out, &exit_code] {
+    write_autograder_bundle(*out, kSourceDir);
+    std::cout << "autograder bundle in " << *out << "; for Gradescope: (cd " << *out
+              << " && zip -qr ../autograder.zip .)\n";
+    exit_code = 0;
+  });
+}
+
+}  // namespace sheen::cli
