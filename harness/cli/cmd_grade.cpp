@@ -86,7 +86,8 @@ int run_grade_command(const GradeCommand& c) {
   }
   using Flag = std::pair<const char*, const std::string*>;
   for (const auto& [flag, value] : {Flag{"--json", &c.o.json_file}, Flag{"--gradescope", &c.o.gradescope_file},
-                                    Flag{"--html", &c.o.html_file}})
+                                    Flag{"--html", &c.o.html_file},
+                                    Flag{"--summary-md", &c.o.summary_md_file}})
     if (!value->empty()) throw sheen::Error(ExitCode::usage, std::string(flag) + ": only with one submission (no --csv, --shard)");
   BatchOptions b;
   b.dirs = c.dirs;
@@ -129,6 +130,8 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--html", o->html_file, "The HTML report (default OUT/report.html)");
   cmd->add_option("--junit", o->junit_file,
                   "Also write JUnit XML here: a testcase per task and per task-scene (docs/deploy.md)");
+  cmd->add_option("--summary-md", o->summary_md_file,
+                  "Also write the grade as Markdown here, e.g. $GITHUB_STEP_SUMMARY (one submission)");
   cmd->add_option("--csv", c->csv, "Many submissions: the CSV (default OUT/grades.csv)");
   cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based; auto or auto/N: from Slurm, Kubernetes or GNU parallel)");

@@ -12,6 +12,7 @@
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
 #include "report/grade_junit.h"
+#include "report/summary_md.h"
 #include "util/error.h"
 #include "grade/task_score.h"
 
@@ -178,6 +179,7 @@ void write_grade_outputs(const GradeOptions& o, const GradeReport& report, Score
   if (!o.gradescope_file.empty())
     files.write(o.gradescope_file, grade_json_text(o.gradescope_pictures ? gradescope_json(report, pictures)
                                                                           : gradescope_json(report)));
+  if (!o.summary_md_file.empty()) files.write(o.summary_md_file, summary_markdown(report));
   if (!o.junit_file.empty())
     files.write(o.junit_file,
                 junit_xml("sheen grade", {grade_junit_suite(report.submission, report, grade_images_folder(o))}));

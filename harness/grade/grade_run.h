@@ -22,6 +22,7 @@ struct GradeOptions {
   bool gradescope_pictures = false;  // --gradescope-pictures: its top-level output as HTML with pictures
   std::string html_file;       // --html: default OUT/report.html
   std::string junit_file;      // --junit: JUnit XML (report/grade_junit.h; "" none)
+  std::string summary_md_file;  // --summary-md: Markdown (report/summary_md.h; "" none)
   bool strict = false;         // no leniency
   ChildLimits limits;
   GoldenRoots roots;
