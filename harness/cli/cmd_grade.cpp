@@ -15,6 +15,7 @@
 #include "grade/grade_task.h"
 #include "grade/interrupt.h"
 #include "grade/rubric.h"
+#include "grade/shard_environment.h"
 #include "util/error.h"
 #include "util/malloc_policy.h"
 
@@ -71,6 +72,8 @@ ChildLimits grade_limits(const GradeCommand& c, int jobs) {
 }
 
 int run_grade_command(const GradeCommand& c) {
+  if (!c.merge.empty() && !c.o.junit_file.empty())
+    throw sheen::Error(ExitCode::usage, "--junit: not with --merge (give it to each shard)");
   if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
   if (c.dirs.empty()) throw sheen::Error(ExitCode::usage, "grade: give a submission folder (or --merge DIR...)");
   GradeOptions base = c.o;
@@ -83,15 +86,18 @@ int run_grade_command(const GradeCommand& c) {
   }
   using Flag = std::pair<const char*, const std::string*>;
   for (const auto& [flag, value] : {Flag{"--json", &c.o.json_file}, Flag{"--gradescope", &c.o.gradescope_file},
-                                    Flag{"--html", &c.o.html_file}})
+                                    Flag{"--html", &c.o.html_file},
+                                    Flag{"--summary-md", &c.o.summary_md_file}})
     if (!value->empty()) throw sheen::Error(ExitCode::usage, std::string(flag) + ": only with one submission (no --csv, --shard)");
   BatchOptions b;
   b.dirs = c.dirs;
   b.base = base;
   b.base.limits = grade_limits(c, c.jobs);
   b.csv = c.csv;
+  b.junit = c.o.junit_file;
+  b.base.junit_file.clear();  // one file for the batch, not one per submission
   b.jobs = c.jobs;
-  if (!c.shard.empty()) b.shard = parse_shard(c.shard);
+  if (!c.shard.empty()) b.shard = resolve_shard(c.shard);
   b.progress = isatty(STDERR_FILENO) != 0;
   return run_grade_batch(b, std::cout);
 }
@@ -119,10 +125,16 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "Folder for grade.json (default out/grade/<dir name>; many: out/grade)");
   cmd->add_option("--json", o->json_file, "Also write the JSON result to this file (--merge: the combined JSON)");
   cmd->add_option("--gradescope", o->gradescope_file, "Also write Gradescope's results.json here");
+  cmd->add_flag("--gradescope-pictures", o->gradescope_pictures,
+                "Gradescope's top-level output as HTML with the pictures of each failing task (docs/deploy.md)");
   cmd->add_option("--html", o->html_file, "The HTML report (default OUT/report.html)");
+  cmd->add_option("--junit", o->junit_file,
+                  "Also write JUnit XML here: a testcase per task and per task-scene (docs/deploy.md)");
+  cmd->add_option("--summary-md", o->summary_md_file,
+                  "Also write the grade as Markdown here, e.g. $GITHUB_STEP_SUMMARY (one submission)");
   cmd->add_option("--csv", c->csv, "Many submissions: the CSV (default OUT/grades.csv)");
   cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
-  cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based)");
+  cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based; auto or auto/N: from Slurm, Kubernetes or GNU parallel)");
   cmd->add_option("--merge", c->merge, "Join these shard result folders into one CSV and JSON")->expected(1, -1);
   cmd->add_option("--timeout", c->timeout, "CPU seconds a task may use before it is killed (at most 3600)")
       ->type_name("S")

@@ -19,13 +19,14 @@ struct Subcommand {
 };
 
 // In the order `sheen --help` lists them.
-constexpr std::array<Subcommand, 9> kSubcommands{{
+constexpr std::array<Subcommand, 10> kSubcommands{{
     {"render", sheen::cli::add_render_command},
     {"assets", sheen::cli::add_assets_command},
     {"diff", sheen::cli::add_diff_command},
     {"golden", sheen::cli::add_golden_command},
     {"check", sheen::cli::add_check_command},
     {"grade", sheen::cli::add_grade_command},
+    {"autograder", sheen::cli::add_autograder_command},
     {"bench", sheen::cli::add_bench_command},
     {"stress", sheen::cli::add_stress_command},
     {"mutate", sheen::cli::add_mutate_command},

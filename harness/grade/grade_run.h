@@ -19,7 +19,10 @@ struct GradeOptions {
   std::string out;             // default out/grade/<dir name>
   std::string json_file;       // --json: the result also here ("" none)
   std::string gradescope_file;  // --gradescope: Gradescope's results.json ("" none)
+  bool gradescope_pictures = false;  // --gradescope-pictures: its top-level output as HTML with pictures
   std::string html_file;       // --html: default OUT/report.html
+  std::string junit_file;      // --junit: JUnit XML (report/grade_junit.h; "" none)
+  std::string summary_md_file;  // --summary-md: Markdown (report/summary_md.h; "" none)
   bool strict = false;         // no leniency
   ChildLimits limits;
   GoldenRoots roots;
@@ -56,7 +59,7 @@ TaskGrade grade_submission_task(const GradeOptions& options, int task);
 // torus.vert passes.
 std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name);
 
-// OUT/grade.json, the HTML report, and --json / --gradescope when given,
+// OUT/grade.json, the HTML report, and --json / --gradescope / --junit when given,
 // through `files` (all or none).
 void write_grade_outputs(const GradeOptions& options, const GradeReport& report, ScoreFiles& files);
 
