@@ -24,7 +24,14 @@ struct CheckOptions {
   std::string out = "out/check";
   GoldenRoots roots;
   bool no_envelope = false;  // judge without the goldens' tolerance envelopes
+  bool allow_warn = false;   // WARN passes (exit 0); by default it fails the run
 };
+
+// A regression harness must not let a visible change through: WARN fails
+// the run unless --allow-warn (docs/golden.md, "sheen check").
+bool scene_passes(const CheckOptions& o, Verdict verdict) {
+  return verdict == Verdict::pass || (o.allow_warn && verdict == Verdict::warn);
+}
 
 struct CheckContext {
   const CheckOptions& options;
@@ -99,7 +106,7 @@ void print_outcome(const CheckOptions& o, const std::vector<SceneCheck>& checks,
   std::size_t warned = 0, failures = 0;
   for (const auto& c : checks) {
     if (c.verdict != Verdict::pass) out << fmt::format("  {}: {}\n", c.relative, check_detail(c));
-    if (c.verdict == Verdict::fail && (c.metrics || c.missing_golden)) failed.push_back(c);
+    if (!scene_passes(o, c.verdict) && (c.metrics || c.missing_golden)) failed.push_back(c);
     if (c.verdict == Verdict::fail) ++failures;
     if (c.verdict == Verdict::warn) ++warned;
   }
@@ -128,7 +135,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
     results.push_back(scene_check_json(checks.back()));
   }
   bool passed = true;
-  for (const auto& c : checks) passed = passed && c.verdict != Verdict::fail;
+  for (const auto& c : checks) passed = passed && scene_passes(o, c.verdict);
   write_json_file(fs::path(o.out) / "results.json", {{"driver", driver}, {"passed", passed}, {"scenes", results}});
   print_outcome(o, checks, out);
   return passed ? 0 : 1;
@@ -139,7 +146,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
 void add_check_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "check", "Render scenes on the GPU and compare each with its golden (exit 1 if any FAILs)");
+      "check", "Render scenes on the GPU and compare each with its golden (exit 1 if any FAILs or WARNs)");
   cmd->add_option("scenes", o->scenes, "Scene files or folders (default: every scene under --scenes-root)");
   cmd->add_option("--out", o->out, "Folder for results.json and the artefacts of non-PASS scenes")
       ->capture_default_str();
@@ -147,6 +154,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder that golden/ mirrors")->capture_default_str();
   cmd->add_flag("--no-envelope", o->no_envelope,
                 "Ignore the goldens' tolerance envelopes (docs/tolerances.md): today's fixed thresholds only");
+  cmd->add_flag("--allow-warn", o->allow_warn, "Exit 0 when scenes WARN (by default a WARN fails the run, as a FAIL)");
   add_shader_options(*cmd, o->job);
   add_gpu_options(*cmd, o->job);
   cmd->callback([o, &exit_code] { exit_code = run_check(*o, std::cout); });
