@@ -26,14 +26,14 @@ constexpr int kFileErrorExit = 4;
 struct DiffOptions {
   std::string reference, result, scene, mask, diff, envelope;
   double threshold = 0.0, threshold8 = 0.0, allow_percent = 0.0, hard_cap = 0.0;
-  double warn_threshold = 0.0, warn_percent = 0.0;
-  int deviation = 0;
+  double warn_threshold = 0.0, warn_percent = 0.0, edge_threshold = 0.0, bias_threshold = 0.0;
+  int deviation = 0, bias_tile = 0;
   int threads = 0;
   bool json = false;
   // Set only when given: they override the scene file's (or default) values.
   CLI::Option *threshold_opt = nullptr, *threshold8_opt = nullptr, *allow_opt = nullptr,
               *cap_opt = nullptr, *warn_opt = nullptr, *warn_percent_opt = nullptr,
-              *deviation_opt = nullptr;
+              *deviation_opt = nullptr, *edge_opt = nullptr, *bias_opt = nullptr, *bias_tile_opt = nullptr;
 };
 
 int verdict_exit_code(Verdict verdict) {
@@ -60,6 +60,9 @@ Tolerances resolve_tolerances(const DiffOptions& o) {
   override_if_given(o.cap_opt, o.hard_cap, tol.hard_cap);
   override_if_given(o.warn_opt, o.warn_threshold, tol.warn_threshold);
   override_if_given(o.warn_percent_opt, o.warn_percent, tol.warn_failing_percent);
+  override_if_given(o.edge_opt, o.edge_threshold, tol.edge_threshold);
+  override_if_given(o.bias_opt, o.bias_threshold, tol.bias_threshold);
+  override_if_given(o.bias_tile_opt, o.bias_tile, tol.bias_tile_px);
   return tol;
 }
 
@@ -157,6 +160,13 @@ void add_tolerance_options(CLI::App& cmd, DiffOptions& o) {
                    ->check(CLI::NonNegativeNumber);
   o.warn_percent_opt = cmd.add_option("--warn-percent", o.warn_percent, "Percent allowed to fail the WARN tier")
                            ->check(CLI::Range(0.0, 100.0));
+  o.edge_opt = cmd.add_option("--edge-threshold", o.edge_threshold,
+                              "Tier 2 rescues only pixels whose window varies this much (0: every pixel)")
+                   ->check(CLI::NonNegativeNumber);
+  o.bias_opt = cmd.add_option("--bias-threshold", o.bias_threshold, "Largest |mean signed error| of a tile's smooth pixels")
+                   ->check(CLI::NonNegativeNumber);
+  o.bias_tile_opt = cmd.add_option("--bias-tile", o.bias_tile, "Side of the bias tier's tiles in pixels")
+                        ->check(CLI::Range(1, Tolerances::kMaxBiasTilePx));
 }
 
 }  // namespace

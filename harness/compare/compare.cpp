@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 
 #include "compare/parallel_rows.h"
+#include "compare/local_edge.h"
 #include "compare/pixel_error.h"
+#include "compare/tile_bias.h"
 
 namespace sheen {
 namespace {
@@ -27,6 +29,8 @@ struct RowStats {
   std::int64_t nonfinite = 0;
   int nonfinite_x = -1, nonfinite_channel = -1;
   int bad_reference_x = -1, bad_reference_channel = -1;
+  std::int64_t rescued = 0;  // tier-1 failures (threshold) that tier 2 passes
+  BiasRow bias;              // the smooth pixels' signed errors, per tile column
 };
 
 int first_nonfinite_channel(const ImageF& image, int x, int y, int channels) {
@@ -67,11 +71,16 @@ PixelLimits pixel_limits(const ImagePair& pair, const Tolerances& tol, int x, in
   return {tol.threshold + e, tol.warn_threshold + e};
 }
 
-// Tier 2 for a pixel failing tier 1 at the lower of the two thresholds.
+// Tier 2 for a pixel failing tier 1 at the lower of the two thresholds; only
+// an edge pixel may be rescued (docs/tolerances.md, "Edges"), elsewhere
+// e2 = e1.
 void add_residual(RowStats& row, const ImagePair& pair, const Tolerances& tol, const PixelLimits& lim, int x,
-                  int y, float e1) {
-  const float e2 = position_residual(pair, x, y, tol.position_deviation_px);
-  if (exceeds(e1, lim.threshold)) row.max_residual = std::max(row.max_residual, e2);
+                  int y, float e1, bool edge) {
+  const float e2 = edge ? position_residual(pair, x, y, tol.position_deviation_px) : e1;
+  if (exceeds(e1, lim.threshold)) {
+    row.max_residual = std::max(row.max_residual, e2);
+    if (!exceeds(e2, lim.threshold)) ++row.rescued;
+  }
   if (exceeds(e2, lim.threshold)) {
     ++row.failing;
     row.max_failing = std::max(row.max_failing, e2);
@@ -94,6 +103,7 @@ void add_nonfinite(RowStats& row, int x, int channel) {
 
 RowStats compare_row(const ImagePair& pair, const Tolerances& tol, int y) {
   RowStats row;
+  row.bias = BiasRow(pair.reference.width, tol, pair.channels);
   for (int x = 0; x < pair.reference.width; ++x) {
     const int bad_reference = first_nonfinite_channel(pair.reference, x, y, pair.channels);
     if (bad_reference >= 0 && row.bad_reference_x < 0) {
@@ -107,8 +117,10 @@ RowStats compare_row(const ImagePair& pair, const Tolerances& tol, int y) {
     }
     const float e1 = add_metrics(row, pair, x, y);
     const PixelLimits lim = pixel_limits(pair, tol, x, y);
+    const bool edge = is_edge(pair, x, y, tol);
+    if (!edge) row.bias.add(pair, tol, x, y);
     if (exceeds(e1, lim.threshold)) ++row.over;
-    if (exceeds(e1, std::min(lim.threshold, lim.warn_threshold))) add_residual(row, pair, tol, lim, x, y, e1);
+    if (exceeds(e1, std::min(lim.threshold, lim.warn_threshold))) add_residual(row, pair, tol, lim, x, y, e1, edge);
   }
   return row;
 }
@@ -144,6 +156,7 @@ void combine_rows(CompareResult& out, const std::vector<RowStats>& rows, RowStat
     out.pixels_over_threshold += row.over;
     out.pixels_failing += row.failing;
     out.pixels_failing_warn += row.failing_warn;
+    out.pixels_rescued += row.rescued;
     total.max_residual = std::max(total.max_residual, row.max_residual);
     total.max_failing = std::max(total.max_failing, row.max_failing);
     total.max_failing_warn = std::max(total.max_failing_warn, row.max_failing_warn);
@@ -156,6 +169,22 @@ void combine_rows(CompareResult& out, const std::vector<RowStats>& rows, RowStat
   }
 }
 
+void add_bias(CompareResult& out, const std::vector<RowStats>& rows, const Tolerances& tol, int channels) {
+  std::vector<const BiasRow*> bias_rows;
+  bias_rows.reserve(rows.size());
+  for (const RowStats& row : rows) bias_rows.push_back(&row.bias);
+  const TileBias bias = combine_bias_rows(bias_rows, tol, channels);
+  out.bias_mean = bias.mean;
+  out.smooth_pixels = bias.smooth_pixels;
+  out.bias_tiles_judged = bias.tiles_judged;
+  out.bias_tiles_over = bias.tiles_over;
+  out.max_tile_bias = bias.max_bias;
+  out.bias_tile_x = bias.tile_x;
+  out.bias_tile_y = bias.tile_y;
+  out.bias_channel = bias.channel;
+  out.bias_tile_mean = bias.tile_mean;
+}
+
 // floor(percent% of count); the epsilon keeps 0.1% of 10000 at 10 whatever
 // the rounding of 0.1 did.
 std::int64_t allowed_pixels(double percent, std::int64_t count) {
@@ -163,7 +192,7 @@ std::int64_t allowed_pixels(double percent, std::int64_t count) {
 }
 
 Verdict decide(const CompareResult& r, const RowStats& total, const Tolerances& tol) {
-  if (r.nonfinite_count > 0) return Verdict::fail;
+  if (r.nonfinite_count > 0 || r.bias_tiles_over > 0) return Verdict::fail;
   if (r.pixels_failing <= r.pixels_allowed && !exceeds(total.max_failing, tol.hard_cap))
     return Verdict::pass;
   if (r.pixels_failing_warn <= r.pixels_allowed_warn && !exceeds(total.max_failing_warn, tol.hard_cap))
@@ -209,6 +238,7 @@ CompareResult compare_images(const ImageF& reference, const ImageF& result,
   out.pixel_count = static_cast<std::int64_t>(reference.width) * reference.height;
   RowStats total;
   combine_rows(out, rows, total);
+  add_bias(out, rows, tol, channels);
   finish(out, total, tol);
   return out;
 }
@@ -219,6 +249,10 @@ std::string CompareResult::summary() const {
       "over {}; failing {} (allowed {}); residual {:.4f}",
       verdict_name(verdict), max_error, max_x, max_y, max_channel, max_reference, max_result,
       mean_error, rmse, psnr, pixels_over_threshold, pixels_failing, pixels_allowed, max_residual);
+  if (bias_channel >= 0) {
+    line += fmt::format("; bias {:+.5f} (tile {},{} ch {}; {} of {} tiles over)", max_tile_bias, bias_tile_x,
+                        bias_tile_y, bias_channel, bias_tiles_over, bias_tiles_judged);
+  }
   if (nonfinite_count > 0) {
     line += fmt::format("; nonfinite {}, first at ({},{}) ch {}", nonfinite_count, nonfinite_x,
                         nonfinite_y, nonfinite_channel);

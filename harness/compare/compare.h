@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "image/image_buf.h"
 #include "scene/scene.h"
@@ -51,6 +52,20 @@ struct CompareResult {
   std::int64_t pixels_allowed = 0;         // floor(allowed_failing_percent% of pixel_count)
   std::int64_t pixels_allowed_warn = 0;    // floor(warn_failing_percent% of pixel_count)
   double max_residual = 0.0;  // largest tier-2 residual of a tier-1 failure, 0 if none
+  std::int64_t pixels_rescued = 0;  // tier-1 failures (threshold) that tier 2 passes
+
+  // Bias tier (docs/tolerances.md): mean signed error result - reference of
+  // the smooth (not edge) finite pixels, per compared channel, over the whole
+  // image and per tile of tol.bias_tile_px^2 pixels.
+  std::vector<double> bias_mean;
+  std::int64_t smooth_pixels = 0;
+  std::int64_t bias_tiles_judged = 0;  // tiles at least a quarter smooth
+  std::int64_t bias_tiles_over = 0;    // tiles whose |bias| exceeds bias_threshold: FAIL
+  double max_tile_bias = 0.0;          // the largest |tile bias|, with its sign
+  int bias_tile_x = -1;                // that tile's top-left pixel, -1 if none judged
+  int bias_tile_y = -1;
+  int bias_channel = -1;
+  std::vector<double> bias_tile_mean;  // that tile's bias per channel
 
   // Non-finite values (NaN, +-inf) in the RESULT's compared channels.
   std::int64_t nonfinite_count = 0;  // pixels

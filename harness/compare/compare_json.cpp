@@ -10,6 +10,18 @@ nlohmann::json position(int x, int y, int channel) {
   return {{"x", x}, {"y", y}, {"channel", channel}};
 }
 
+nlohmann::json bias_json(const CompareResult& r) {
+  nlohmann::json tile = nullptr;
+  if (r.bias_channel >= 0)
+    tile = {{"x", r.bias_tile_x}, {"y", r.bias_tile_y}, {"channel", r.bias_channel}, {"mean", r.bias_tile_mean}};
+  return {{"mean", r.bias_mean},
+          {"smooth_pixels", r.smooth_pixels},
+          {"max_tile_bias", r.max_tile_bias},
+          {"max_tile", tile},
+          {"tiles_judged", r.bias_tiles_judged},
+          {"tiles_over", r.bias_tiles_over}};
+}
+
 }  // namespace
 
 void to_json(nlohmann::json& j, const CompareResult& r) {
@@ -31,6 +43,8 @@ void to_json(nlohmann::json& j, const CompareResult& r) {
        {"pixels_failing_warn", r.pixels_failing_warn},
        {"pixels_allowed_warn", r.pixels_allowed_warn},
        {"max_residual", r.max_residual},
+       {"pixels_rescued", r.pixels_rescued},
+       {"bias", bias_json(r)},
        {"nonfinite_count", r.nonfinite_count},
        {"first_nonfinite", position(r.nonfinite_x, r.nonfinite_y, r.nonfinite_channel)}};
 }
@@ -41,7 +55,10 @@ nlohmann::json tolerances_json(const Tolerances& tol) {
        {"allowed_failing_percent", tol.allowed_failing_percent},
        {"hard_cap", tol.hard_cap},
        {"warn_threshold", tol.warn_threshold},
-       {"warn_failing_percent", tol.warn_failing_percent}};
+       {"warn_failing_percent", tol.warn_failing_percent},
+       {"edge_threshold", tol.edge_threshold},
+       {"bias_threshold", tol.bias_threshold},
+       {"bias_tile_px", tol.bias_tile_px}};
 }
 
 }  // namespace sheen

@@ -26,7 +26,7 @@ void set_rgb(ImageF& image, int x, int y, float r, float g, float b) {
 }
 
 void mask_pixel(ImageF& mask, const ImagePair& pair, const Tolerances& tol, int x, int y) {
-  switch (classify_pixel(pair, x, y, tol.threshold, tol.position_deviation_px)) {
+  switch (classify_pixel(pair, x, y, tol)) {
     case PixelClass::failing: set_rgb(mask, x, y, 1.0f, 0.0f, 0.0f); return;
     case PixelClass::rescued: set_rgb(mask, x, y, 1.0f, 1.0f, 0.0f); return;
     case PixelClass::pass: break;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "compare/compare.h"
+#include "compare/local_edge.h"
 
 namespace sheen {
 namespace {
@@ -68,6 +69,9 @@ void check_tolerances(const Tolerances& tol) {
   require(tol.warn_threshold >= 0.0, "warn_threshold", "must be >= 0");
   require(tol.hard_cap >= 0.0, "hard_cap", "must be >= 0");
   require(tol.position_deviation_px >= 0, "position_deviation", "must be >= 0");
+  require(tol.edge_threshold >= 0.0, "edge_threshold", "must be >= 0");
+  require(tol.bias_threshold >= 0.0, "bias_threshold", "must be >= 0");
+  require(tol.bias_tile_px >= 1 && tol.bias_tile_px <= Tolerances::kMaxBiasTilePx, "bias_tile", "must be in 1..256");
   // Percentages: allowed_pixels converts percent% of the pixel count to an
   // integer, which a larger value overflows.
   require(tol.allowed_failing_percent >= 0.0 && tol.allowed_failing_percent <= 100.0, "allowed_failing_percent",
@@ -95,10 +99,11 @@ float position_residual(const ImagePair& pair, int x, int y, int radius) {
   return std::max(r_ab, r_ba);
 }
 
-PixelClass classify_pixel(const ImagePair& pair, int x, int y, double threshold, int radius) {
-  const double limit = threshold + envelope_at(pair, x, y);
+PixelClass classify_pixel(const ImagePair& pair, int x, int y, const Tolerances& tol) {
+  const double limit = tol.threshold + envelope_at(pair, x, y);
   if (!exceeds(tier1_error(pair, x, y), limit)) return PixelClass::pass;
-  if (!exceeds(position_residual(pair, x, y, radius), limit)) return PixelClass::rescued;
+  if (is_edge(pair, x, y, tol) && !exceeds(position_residual(pair, x, y, tol.position_deviation_px), limit))
+    return PixelClass::rescued;
   return PixelClass::failing;
 }
 

@@ -53,8 +53,8 @@ float position_residual(const ImagePair& pair, int x, int y, int radius);
 
 enum class PixelClass { pass, rescued, failing };
 
-// The pixel's fate at one threshold (+ E(p)): passes tier 1, rescued by
-// tier 2, or fails.
-PixelClass classify_pixel(const ImagePair& pair, int x, int y, double threshold, int radius);
+// The pixel's fate at tol.threshold (+ E(p)): passes tier 1, rescued by
+// tier 2 (an edge pixel only), or fails.
+PixelClass classify_pixel(const ImagePair& pair, int x, int y, const Tolerances& tol);
 
 }  // namespace sheen

@@ -13,6 +13,7 @@
 #include "golden/golden_store.h"
 #include "image/image_io.h"
 #include "grade/compiler_log.h"
+#include "grade/grading_tolerances.h"
 #include "grade/leniency.h"
 #include "grade/loop_counter.h"
 #include "grade/object_mask.h"
@@ -175,7 +176,9 @@ SceneGrade grade_scene_file(TaskContext& ctx, const fs::path& file) {
     return s;
   }
   try {
-    return grade_scene(ctx, file, load_scene(file));
+    Scene scene = load_scene(file);
+    scene.tolerances = grading_tolerances(scene.tolerances);
+    return grade_scene(ctx, file, scene);
   } catch (const Error& e) {
     // No context, or a picture or cached variant that could not be saved:
     // the grader's failure, never the scene's (docs/grading.md, "Isolation").

@@ -58,7 +58,7 @@ SceneDeviation measure_deviation(const ImageF& golden, const ImageF& render, con
         ++d.object_pixels;
         sums.add(golden, render, x, y);
       }
-      if (classify_pixel(pair, x, y, tol.threshold, tol.position_deviation_px) != PixelClass::failing) continue;
+      if (classify_pixel(pair, x, y, tol) != PixelClass::failing) continue;
       const float e = tier1_error(pair, x, y);
       const double error = std::isfinite(e) ? std::min(1.0, static_cast<double>(e)) : 1.0;
       ++d.failing_pixels;

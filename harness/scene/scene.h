@@ -52,6 +52,14 @@ struct Tolerances {
   double hard_cap = 0.5;               // no pixel may differ more than this
   double warn_threshold = 12.0 / 255.0;  // the looser tier that gives WARN
   double warn_failing_percent = 1.0;
+  // Edge rule: tier 2 may rescue p only where the reference or the result
+  // varies by at least this within p's window; 0: everywhere (no edge rule,
+  // and no pixel is smooth, so no bias tier either).
+  double edge_threshold = 4.0 / 255.0;
+  // Bias tier: the mean signed error of a tile's smooth pixels, per channel.
+  double bias_threshold = 1.5 / 255.0;
+  int bias_tile_px = 16;  // tiles of bias_tile_px x bias_tile_px pixels
+  static constexpr int kMaxBiasTilePx = 256;
 };
 
 struct Scene {

@@ -375,7 +375,7 @@ void read_background(const Field& f, Scene& s) {
 
 void read_tolerances(const Field& f, Tolerances& t) {
   f.expect_keys({"threshold", "position_deviation", "allowed_failing_percent", "hard_cap", "warn_threshold",
-                 "warn_failing_percent"});
+                 "warn_failing_percent", "edge_threshold", "bias_threshold", "bias_tile"});
   if (auto v = f.get("threshold")) t.threshold = v->non_negative();
   if (auto v = f.get("position_deviation"))
     t.position_deviation_px = v->integer(0, Tolerances::kMaxPositionDeviationPx);
@@ -383,6 +383,9 @@ void read_tolerances(const Field& f, Tolerances& t) {
   if (auto v = f.get("hard_cap")) t.hard_cap = v->non_negative();
   if (auto v = f.get("warn_threshold")) t.warn_threshold = v->non_negative();
   if (auto v = f.get("warn_failing_percent")) t.warn_failing_percent = v->percent();
+  if (auto v = f.get("edge_threshold")) t.edge_threshold = v->non_negative();
+  if (auto v = f.get("bias_threshold")) t.bias_threshold = v->non_negative();
+  if (auto v = f.get("bias_tile")) t.bias_tile_px = v->integer(1, Tolerances::kMaxBiasTilePx);
 }
 
 void read_sections(const Field& root, Scene& s) {

@@ -102,6 +102,7 @@ Tolerances exact_tolerances(const Tolerances& scene, const PredictedError& predi
   Tolerances t = scene;
   t.threshold += predicted.colour;
   t.warn_threshold += predicted.colour;
+  t.bias_threshold += predicted.colour;  // a bound on every pixel bounds their mean too
   t.position_deviation_px = std::max(t.position_deviation_px, predicted.deviation_px);
   return t;
 }

@@ -16,6 +16,7 @@
 
 #include "compare/compare.h"
 #include "image/image_io.h"
+#include "scene/scene_file.h"
 #include "test_paths.h"
 
 namespace sheen {
@@ -342,6 +343,133 @@ TEST(Compare, DifferenceImageScalesAndClamps) {
   EXPECT_EQ(d.at(1, 1, 1), 0.0f);
 }
 
+// --- The edge rule and the bias tier (docs/tolerances.md, "Edges", "Bias tier") ---
+
+// A smoothly shaded disc (red falls 0.2 across the image, under 1/255 a
+// pixel) on a flat background; `shift` is added to every disc pixel.
+ImageF shaded_disc(int w, int h, double cx, double cy, double radius, float shift = 0.0f) {
+  return make_image(w, h, [&](int x, int y, float* p) {
+    const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+    if (dx * dx + dy * dy > radius * radius) return set_rgb(p, 0.1f, 0.1f, 0.2f);
+    const float shade = 0.7f - 0.2f * static_cast<float>(x) / static_cast<float>(w);
+    set_rgb(p, shade + shift, 0.4f + shift, 0.3f + shift);
+  });
+}
+
+TEST(CompareBias, UniformShiftOverSmoothObjectFailsThroughTheBiasTier) {
+  const ImageF ref = shaded_disc(128, 96, 64.0, 48.0, 40.0);
+  const ImageF res = shaded_disc(128, 96, 64.0, 48.0, 40.0, 3.0f / 255.0f);
+  const CompareResult r = compare_images(ref, res, Tolerances{});
+  EXPECT_EQ(r.pixels_over_threshold, 0) << r.summary();  // every pixel passes tier 1
+  EXPECT_EQ(r.verdict, Verdict::fail) << r.summary();
+  EXPECT_GT(r.bias_tiles_over, 4);
+  EXPECT_NEAR(r.max_tile_bias, 3.0 / 255.0, 1e-6);  // a tile inside the disc
+  ASSERT_EQ(r.bias_tile_mean.size(), 3u);
+  EXPECT_NEAR(r.bias_tile_mean[1], 3.0 / 255.0, 1e-6);
+  EXPECT_NE(r.summary().find("bias +0.01176"), std::string::npos) << r.summary();
+  Tolerances loose;
+  loose.bias_threshold = 3.5 / 255.0;
+  EXPECT_EQ(compare_images(ref, res, loose).verdict, Verdict::pass);
+  // Negative shifts too, and the image-wide mean of the smooth pixels.
+  const CompareResult darker = compare_images(res, ref, Tolerances{});
+  EXPECT_EQ(darker.verdict, Verdict::fail);
+  EXPECT_NEAR(darker.max_tile_bias, -3.0 / 255.0, 1e-6);
+  EXPECT_LT(darker.bias_mean[0], -1.0 / 255.0);
+}
+
+TEST(CompareBias, ShadedObjectMovedByOnePixelStillPasses) {
+  const ImageF ref = shaded_disc(128, 96, 64.0, 48.0, 40.0);
+  for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{1.0, 1.0}}) {
+    const ImageF res = shaded_disc(128, 96, 64.0 + dx, 48.0 + dy, 40.0);
+    const CompareResult r = compare_images(ref, res, Tolerances{});
+    EXPECT_EQ(r.verdict, Verdict::pass) << r.summary();
+    EXPECT_GT(r.pixels_rescued, 40);  // the silhouette, rescued as an edge
+    EXPECT_EQ(r.pixels_failing, 0);
+    EXPECT_EQ(r.bias_tiles_over, 0);
+    EXPECT_GT(r.bias_tiles_judged, 10);
+  }
+}
+
+// Red rises 3/255 a pixel (smooth: under edge_threshold); the result's red
+// is 6/255 higher. A neighbour one pixel over matches within 4/255, so the
+// position search alone would absorb the shift everywhere.
+TEST(CompareBias, SmoothRegionShiftIsNotRescuedByTier2) {
+  auto ramp = [](float shift) {
+    return make_image(64, 48, [shift](int x, int, float* p) { set_rgb(p, static_cast<float>(x) * 3.0f / 255.0f + shift, 0.5f, 0.5f); });
+  };
+  const ImageF ref = ramp(0.0f), res = ramp(6.0f / 255.0f);
+  const CompareResult r = compare_images(ref, res, Tolerances{});
+  EXPECT_EQ(r.verdict, Verdict::fail) << r.summary();
+  EXPECT_EQ(r.pixels_rescued, 0);
+  EXPECT_EQ(r.pixels_failing, 64 * 48);
+  const ImageF mask = error_mask_image(ref, res, Tolerances{});
+  EXPECT_EQ(mask.at(30, 20, 1), 0.0f);  // red, not yellow
+  Tolerances everywhere;  // edge_threshold 0: every pixel an edge, no bias tier
+  everywhere.edge_threshold = 0.0;
+  const CompareResult old_model = compare_images(ref, res, everywhere);
+  EXPECT_EQ(old_model.pixels_rescued, 64 * 48 - 2 * 48) << old_model.summary();
+  EXPECT_EQ(old_model.pixels_failing, 2 * 48);  // the first and last columns have no neighbour that matches
+  EXPECT_EQ(old_model.bias_tiles_judged, 0);
+  // At 5/255 a pixel the ramp is an edge: rescued as before.
+  auto steep = [](float shift) {
+    return make_image(64, 48, [shift](int x, int, float* p) { set_rgb(p, static_cast<float>(x) * 5.0f / 255.0f + shift, 0.5f, 0.5f); });
+  };
+  EXPECT_GT(compare_images(steep(0.0f), steep(6.0f / 255.0f), Tolerances{}).pixels_rescued, 0);
+}
+
+// What the drivers differ by on smooth pixels (docs/tolerances.md, "Measured:
+// the edge and bias bounds"): rounding noise of +-1/255 and a tile bias of at
+// most 0.33/255 on llvmpipe. Noise of that kind with over twice that bias
+// passes.
+TEST(CompareBias, NoiseOfTheMeasuredSizePasses) {
+  constexpr float kMeasuredBias = 0.75f / 255.0f;
+  const ImageF ref = shaded_disc(128, 96, 64.0, 48.0, 40.0);
+  ImageF res = ref;
+  std::uint32_t state = 12345u;
+  for (float& v : res.pixels) {
+    state = state * 1664525u + 1013904223u;
+    v += static_cast<float>(static_cast<int>(state >> 30) % 3 - 1) / 255.0f + kMeasuredBias;
+  }
+  const CompareResult r = compare_images(ref, res, Tolerances{});
+  EXPECT_EQ(r.verdict, Verdict::pass) << r.summary();
+  EXPECT_EQ(r.bias_tiles_over, 0);
+  EXPECT_GT(r.bias_tiles_judged, 10);
+  EXPECT_LT(std::abs(r.max_tile_bias), Tolerances{}.bias_threshold);
+  EXPECT_GT(std::abs(r.max_tile_bias), 0.5f / 255.0f);
+}
+
+TEST(CompareBias, ThreadCountDoesNotChangeTheBias) {
+  const ImageF ref = shaded_disc(97, 61, 50.0, 30.0, 25.0);
+  const ImageF res = shaded_disc(97, 61, 50.5, 30.0, 25.0, 1.0f / 255.0f);
+  const CompareResult one = compare_images(ref, res, Tolerances{}, 3, 1);
+  for (int threads : {2, 5, 0}) {
+    const CompareResult many = compare_images(ref, res, Tolerances{}, 3, threads);
+    EXPECT_EQ(one.max_tile_bias, many.max_tile_bias);
+    EXPECT_EQ(one.bias_mean, many.bias_mean);
+    EXPECT_EQ(one.summary(), many.summary());
+  }
+}
+
+TEST(CompareBias, SceneFilesSetTheEdgeAndBiasTolerances) {
+  const Scene scene = scene_from_json(
+      nlohmann::json::parse(R"({"tolerance": {"edge_threshold": 0, "bias_threshold": 0.02, "bias_tile": 8}})"), {});
+  EXPECT_EQ(scene.tolerances.edge_threshold, 0.0);
+  EXPECT_EQ(scene.tolerances.bias_threshold, 0.02);
+  EXPECT_EQ(scene.tolerances.bias_tile_px, 8);
+  EXPECT_THROW(scene_from_json(nlohmann::json::parse(R"({"tolerance": {"bias_tile": 0}})"), {}), Error);
+  EXPECT_THROW(scene_from_json(nlohmann::json::parse(R"({"tolerance": {"bias_threshold": -1}})"), {}), Error);
+}
+
+TEST(CompareBias, BadBiasTolerancesAreUsageErrors) {
+  const ImageF a = flat(8, 8, 0.5f);
+  Tolerances tile;
+  tile.bias_tile_px = 0;
+  EXPECT_THROW(compare_images(a, a, tile), Error);
+  Tolerances edge;
+  edge.edge_threshold = -1.0;
+  EXPECT_THROW(compare_images(a, a, edge), Error);
+}
+
 // --- The CLI end to end (needs the whole `sheen` binary to link) ---
 
 struct CliRun {
@@ -399,6 +527,10 @@ TEST(CompareCli, WarnExitCodeAndJson) {
   EXPECT_EQ(j["pixels_failing"], 1);
   EXPECT_EQ(j["max_pixel"]["x"], 3);
   EXPECT_EQ(j["max_pixel"]["y"], 4);
+  EXPECT_EQ(j["bias"]["mean"].size(), 3u);  // the bias tier's metrics
+  EXPECT_EQ(j["bias"]["tiles_over"], 0);
+  EXPECT_TRUE(j["bias"].contains("max_tile_bias"));
+  EXPECT_EQ(j["tolerance"]["bias_tile_px"], 16);
   CliRun loose = run_sheen(dir, "diff --threshold8 8 " + a + " " + bp);
   EXPECT_EQ(loose.exit_code, 0) << loose.out << loose.err;
   std::ofstream(dir / "loose.json") << R"({"tolerance": {"threshold": 0.05}})";
