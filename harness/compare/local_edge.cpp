@@ -17,6 +17,7 @@ float local_variation(const ImageF& image, int x, int y, int radius, int channel
 }
 
 bool is_edge(const ImagePair& pair, int x, int y, const Tolerances& tol) {
+  if (tol.edge_threshold <= 0.0) return true;  // no edge rule (grading): nothing to measure
   // Written as "not below" so that the slack counts a variation of exactly
   // edge_threshold as an edge, and edge_threshold 0 makes every pixel one.
   const auto below = [&](const ImageF& image) {
