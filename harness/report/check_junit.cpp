@@ -25,13 +25,15 @@ std::vector<fs::path> artefacts(const SceneCheck& c, const fs::path& out_dir) {
   return found;
 }
 
-JunitCase scene_case(const SceneCheck& c, const fs::path& out_dir) {
+JunitCase scene_case(const SceneCheck& c, const fs::path& out_dir, bool warn_fails) {
   JunitCase k;
   k.classname = classname(c);
   k.name = fs::path(c.relative).filename().string();
   k.seconds = c.ms / 1000.0;
-  if (c.verdict == Verdict::fail)
-    k.failure = JunitFailure{"FAIL", check_detail(c), check_detail(c) + "\nscene: " + c.scene_file};
+  if (c.verdict == Verdict::fail || (warn_fails && c.verdict == Verdict::warn)) {
+    const char* verdict = c.verdict == Verdict::fail ? "FAIL" : "WARN";
+    k.failure = JunitFailure{verdict, check_detail(c), check_detail(c) + "\nscene: " + c.scene_file};
+  }
   else if (c.verdict == Verdict::warn)
     k.output = "WARN: " + check_detail(c) + "\n";
   if (c.verdict != Verdict::pass) k.attachments = artefacts(c, out_dir);
@@ -40,9 +42,9 @@ JunitCase scene_case(const SceneCheck& c, const fs::path& out_dir) {
 
 }  // namespace
 
-JunitSuite check_junit_suite(const std::vector<SceneCheck>& checks, const fs::path& out_dir) {
+JunitSuite check_junit_suite(const std::vector<SceneCheck>& checks, const fs::path& out_dir, bool warn_fails) {
   JunitSuite suite{"sheen check", {}};
-  for (const auto& c : checks) suite.cases.push_back(scene_case(c, out_dir));
+  for (const auto& c : checks) suite.cases.push_back(scene_case(c, out_dir, warn_fails));
   return suite;
 }
 
