@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "grade/fault_space.h"
 #include "grade/submission_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -17,12 +18,15 @@ double total_score(const GradeReport& report) {
 }
 
 std::vector<SubmissionFault> submission_faults(const GradeReport& report) {
-  SubmissionFault vert{kVertexFileName, "", {}, 0.0};
+  SubmissionFault vert{kVertexFileName, "", {}, 0.0, ""};
   for (const auto& t : report.tasks) {
     if (!t.deduction || t.deduction->fault != kVertexFileName) continue;
     vert.tasks.push_back(t.task);
     vert.points += t.deduction->points;
     if (vert.severity != "major") vert.severity = t.deduction->severity;
+    for (const auto& scene : t.scenes)
+      if (const FaultModel* f = fault_model(scene.fault); f && f->in_torus_vert && vert.name.empty())
+        vert.name = scene.fault;
   }
   if (vert.tasks.empty()) return {};
   return {vert};
@@ -34,15 +38,16 @@ std::string fault_text(const SubmissionFault& f, const GradeReport& report) {
     const TaskGrade& t = report.tasks[static_cast<std::size_t>(task)];
     tasks += fmt::format("{}{} ({} off)", tasks.empty() ? "" : ", ", task, t.deduction->points);
   }
-  return fmt::format("{} fault in {}: tasks {}, {} points in all; with the reference {} their fragment shaders pass",
-                     f.severity, f.file, tasks, f.points, f.file);
+  const FaultModel* named = f.name.empty() ? nullptr : fault_model(f.name);
+  return fmt::format("{} fault in {}{}: tasks {}, {} points in all; with the reference {} their fragment shaders pass",
+                     f.severity, f.file, named ? fmt::format(" ({})", named->name) : "", tasks, f.points, f.file);
 }
 
 nlohmann::json faults_json(const GradeReport& report) {
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& f : submission_faults(report))
     faults.push_back({{"file", f.file}, {"severity", f.severity}, {"tasks", f.tasks}, {"points", f.points},
-                      {"reason", fault_text(f, report)}});
+                      {"name", f.name}, {"reason", fault_text(f, report)}});
   return faults;
 }
 

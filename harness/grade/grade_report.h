@@ -31,6 +31,7 @@ struct SubmissionFault {
   std::string severity;    // the worst over its tasks
   std::vector<int> tasks;  // the tasks it costs points
   double points = 0.0;     // all it costs, summed over those tasks
+  std::string name;        // the named fault its scenes matched (grade/fault_space.h), "" if none
 };
 std::vector<SubmissionFault> submission_faults(const GradeReport& report);
 // "minor fault in torus.vert: tasks 4, 5 (2 off each), 4 points in all; with

@@ -48,6 +48,7 @@ nlohmann::json scene_json(const SceneGrade& s) {
   nlohmann::json j = {{"scene", s.scene}, {"verdict", s.verdict}, {"max_error", s.max_error},
                       {"failing", s.failing}, {"nonfinite", s.nonfinite}, {"variant", s.variant}};
   if (!s.reason.empty()) j["reason"] = s.reason;
+  if (!s.fault.empty()) j["fault"] = s.fault;
   if (s.deviation) j["deviation"] = deviation_json(*s.deviation);
   return j;
 }
@@ -61,6 +62,7 @@ SceneGrade scene_from_json(const nlohmann::json& j) {
   s.nonfinite = j.value("nonfinite", 0LL);
   s.reason = j.value("reason", std::string());
   s.variant = j.value("variant", std::string("none"));
+  s.fault = j.value("fault", std::string());
   if (j.contains("deviation")) s.deviation = deviation_from_json(j.at("deviation"));
   return s;
 }

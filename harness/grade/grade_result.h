@@ -32,6 +32,9 @@ struct SceneGrade {
   // "reference" when the committed golden passed, a variant's name, or
   // "none" when nothing passed.
   std::string variant = "none";
+  // A FAIL that a named fault's golden explains (grade/fault_space.h): its
+  // rubric key, e.g. "no_specular_guard"; "" otherwise.
+  std::string fault;
   // A FAIL that no accepted variant explains: how its picture deviates from
   // the committed golden (docs/grading.md, "Severity"); unset otherwise.
   std::optional<SceneDeviation> deviation;

@@ -161,6 +161,8 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.variant = "none";
     s.reason = fmt::format("NaN output: {} pixels", s.nonfinite);
   } else if (!scene_passes(s) && s.variant == "none") {
+    // Still FAIL against the golden; a named fault decides what it costs.
+    s.fault = ctx.variants.match_fault({file, scene, ctx.input.task}, render).value_or("");
     measure_severity(ctx, scene, *golden.image, render, envelope, s);
   }
   save_pictures(ctx, s, *j.golden, render, scene, j.envelope);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "grade/fault_space.h"
 #include "util/error.h"
 #include "util/source_dir.h"
 
@@ -107,8 +108,13 @@ Rubric load_rubric(const fs::path& file) {
   rubric.wrong_max_structure = r.number(cuts, "wrong_max_structure", "severity.wrong_max_structure", -1, 1);
   if (rubric.wrong_min_torus_error <= rubric.minor_max_torus_error)
     r.fail("severity.wrong_min_torus_error", "must be above severity.minor_max_torus_error");
-  const json& faults = r.object(doc, "faults", "faults", {"torus.vert"});
+  std::set<std::string> fault_keys{"torus.vert"};
+  for (const FaultModel& f : fault_models())
+    if (!f.in_torus_vert) fault_keys.insert(cpu::twin_fault_key(f.fault));
+  const json& faults = r.object(doc, "faults", "faults", fault_keys);
   rubric.torus_vert = r.deductions(faults, "torus.vert", "faults.torus.vert");
+  for (const std::string& key : fault_keys)
+    if (key != "torus.vert") rubric.named_faults[key] = r.number(faults, key, "faults." + key, 1, 9);
   // Fixing the fragment shader can turn blame "both" into "torus.vert": the
   // score must not drop for it.
   if (rubric.torus_vert.minor > rubric.deductions.minor)
@@ -117,6 +123,8 @@ Rubric load_rubric(const fs::path& file) {
     r.fail("faults.torus.vert.major", "must not exceed deductions.major");
   return rubric;
 }
+
+Severity named_fault_severity(double points) { return points <= 4 ? Severity::minor : Severity::major; }
 
 double torus_error(const SceneDeviation& d) { return d.failing_fraction() * d.mean_error; }
 

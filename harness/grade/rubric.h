@@ -3,6 +3,7 @@
 // "Rubric"): what each outcome of a task costs, out of 10 points a task.
 // A course changes the numbers without touching code.
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "grade/scene_deviation.h"
@@ -37,7 +38,15 @@ struct Rubric {
   // A fault blame finds in torus.vert alone: what it costs each affected
   // task 1-9, never all 10 (docs/grading.md, "One fault, charged once").
   SeverityDeductions torus_vert;
+  // Named faults of a fragment shader (grade/fault_space.h), by rubric key:
+  // the points a task loses when its worst failing scene is that fault.
+  // 1-4 is a minor fault, 5-9 a major one. torus.vert's named faults cost
+  // torus_vert by severity (they show in many tasks).
+  std::map<std::string, double> named_faults;
 };
+
+// The class of a named fault's deduction: minor up to 4 points, else major.
+Severity named_fault_severity(double points);
 
 // rubric/cs354.json of the source tree (sheen::kSourceDir).
 std::filesystem::path default_rubric_file();

@@ -1,8 +1,9 @@
 #pragma once
 // A task's score under the rubric (docs/grading.md, "Score rule"): 10 if
 // every scene passes, 0 if it never rendered, had NaN output or is wrong in
-// every scene, otherwise 10 minus one deduction for the task's fault, of the
-// worst severity over its failing scenes (charged once per task, not once
+// every scene, otherwise 10 minus one deduction for the task's fault: its
+// costliest failing scene's, a named fault's rubric deduction (grade/
+// fault_space.h) or else its severity's (charged once per task, not once
 // per scene). A fault blame puts in torus.vert alone costs the rubric's
 // torus.vert deduction, never the whole task.
 #include <string>

@@ -1,6 +1,7 @@
 #include "grade/variant_search.h"
 
 #include "cpu/twins/variant_space.h"
+#include "grade/fault_space.h"
 
 namespace sheen {
 
@@ -90,6 +91,29 @@ std::optional<VariantMatch> VariantSearch::match(const VariantScene& s, const Im
   if (!(*guess_ == reference)) m = judge(s, render, *guess_);
   failed_descent_ = !m;
   return m;
+}
+
+std::optional<std::string> VariantSearch::match_fault(const VariantScene& s, const ImageF& render) {
+  std::vector<cpu::TwinVariant> bases{cpu::TwinVariant{}};
+  if (guess_ && !(*guess_ == bases.front())) bases.push_back(*guess_);
+  std::optional<cpu::TwinVariant> closest;
+  VariantScene closest_scene = s;
+  double closest_rmse = 0.0;
+  for (const cpu::TwinVariant& base : bases)
+    for (const FaultModel* f : task_faults(task_)) {
+      cpu::TwinVariant v = base;
+      v.fault = f->fault;
+      const VariantScene faulted{s.file, faulted_scene(s.scene, f->fault), s.task};
+      const CompareResult r = plain(faulted, render, v);
+      if (r.verdict == Verdict::pass) return cpu::twin_fault_key(f->fault);
+      if (!closest || r.rmse < closest_rmse) {
+        closest = v;
+        closest_scene = faulted;
+        closest_rmse = r.rmse;
+      }
+    }
+  if (closest && judge(closest_scene, render, *closest)) return cpu::twin_fault_key(closest->fault);
+  return std::nullopt;
 }
 
 }  // namespace sheen

@@ -39,6 +39,13 @@ class VariantSearch {
   // one descent, not one per scene.
   std::optional<VariantMatch> match(const VariantScene& scene, const ImageF& render);
 
+  // A scene no accepted variant explains: the first named fault of the
+  // task (grade/fault_space.h) whose golden, on the reference or on the
+  // variant matched so far, passes; its rubric key (cpu::twin_fault_key),
+  // or nullopt. Of the faults, only the closest (lowest RMSE without the
+  // envelope) is judged with its envelope.
+  std::optional<std::string> match_fault(const VariantScene& scene, const ImageF& render);
+
   int descents() const { return descents_; }
 
  private:

@@ -91,8 +91,10 @@ TEST(GradeBugs, UnnormalisedLightFailsTheDiffuseTasks) {
 // behind the eye.
 TEST(GradeBugs, ReflectionWithTheWrongSignFailsTheReflectionTasks) {
   const Graded& g = bug("reflection_wrong_sign");
-  // Wrong in every scene of 7, 8, 9 (the reflection anti-correlates): 0.
-  expect_grades(g, {P, P, P, P, P, P, P, F, F, F}, 70.0,
+  // Wrong in every scene of 7, 8, 9 by severity (the reflection
+  // anti-correlates), but each scene is the named fault reflection_mirrored
+  // (docs/grading.md, "Named faults"): its rubric deduction, 8 off each.
+  expect_grades(g, {P, P, P, P, P, P, P, F, F, F}, 76.0,
                 {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "07_reflection.frag",
                  "08_bump_reflection.frag", "09_combo.frag"});
   for (int t : {7, 8, 9}) expect_blame_counts(g, t, 0, 4);

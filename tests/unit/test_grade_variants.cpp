@@ -254,8 +254,9 @@ TEST(GradeVariantSubmission, BugsAreNotAcceptedAsVariants) {
   const char* part = "partial";
   const char* vert = "torus.vert";
   // torus.vert's fault costs 1 and 6 five points, 3, 8 and 9 two; 07 is
-  // wrong in every scene: 0.
-  expect_grades(g, {P, part, P, part, P, P, F, F, part, part}, 74.0,
+  // wrong in every scene by severity, but the named fault
+  // reflection_mirrored (docs/grading.md, "Named faults"): 8 off.
+  expect_grades(g, {P, part, P, part, P, P, F, F, part, part}, 76.0,
                 {nullptr, vert, nullptr, vert, nullptr, nullptr, vert, "07_reflection.frag", vert, vert});
   for (int t = 0; t < kTaskCount; ++t)
     for (const auto& s : task_of(g, t)["scenes"])

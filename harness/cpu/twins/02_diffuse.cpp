@@ -9,11 +9,11 @@ namespace {
 
 using namespace glsl_quad;
 
-vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures&) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures&) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
-  vec3 L = safeNormalize(lightDirection);
+  vec3 L = fragmentLight(lightDirection, variant);
   real diffuse = max(L.z, 0.0);
   return vec4(vec3(LMa) + vec3(LMd) * diffuse, 1.0);
 }

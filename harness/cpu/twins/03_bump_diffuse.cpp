@@ -9,14 +9,13 @@ namespace {
 
 using namespace glsl_quad;
 
-vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const sampler2D normalMap{&t, kNormalMapUnit};
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
-  // [0,1] texel -> [-1,1] normal; renormalised after filtering.
-  vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
-  vec3 L = safeNormalize(lightDirection);
+  vec3 N = unpackNormal(texture2D(normalMap, normalMapTexCoord), variant);
+  vec3 L = fragmentLight(lightDirection, variant);
   real diffuse = max(dot(N, L), 0.0);
   return vec4(vec3(LMa) + vec3(LMd) * diffuse, 1.0);
 }

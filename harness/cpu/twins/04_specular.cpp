@@ -15,7 +15,7 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
 
   vec3 L = safeNormalize(lightDirection);
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
-  real specular = blinn(L.z, H.z, shininess, t.shaded());
+  real specular = blinn(specularGuard(L.z, variant), H.z, shininess, t.shaded());
   return vec4(vec3(LMs) * specular, 1.0);
 }
 

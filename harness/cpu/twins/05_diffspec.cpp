@@ -13,10 +13,10 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
   const auto [LMa, LMd, LMs, shininess] = lighting(u);
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
-  vec3 L = safeNormalize(lightDirection);
+  vec3 L = fragmentLight(lightDirection, variant);
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   real diffuse = max(L.z, 0.0);
-  real specular = blinn(L.z, H.z, shininess, t.shaded());
+  real specular = blinn(specularGuard(L.z, variant), H.z, shininess, t.shaded());
   return vec4(vec3(LMa) + vec3(LMd) * diffuse + vec3(LMs) * specular, 1.0);
 }
 

@@ -1,4 +1,5 @@
 // Twin of glsl/07_reflection.frag.
+#include "cpu/twins/shader_functions.h"
 #include "cpu/twins/torus_varyings.h"
 #include "cpu/twins/twins.h"
 
@@ -7,15 +8,13 @@ namespace {
 
 using namespace glsl_quad;
 
-vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const samplerCube envmap{&t, kEnvmapUnit};
   const mat3 objectToWorld = u.frame->object_to_world;
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
-  // eyeDirection points from the surface to the eye; reflect() wants the
-  // incident direction, from the eye to the surface.
-  vec3 R = reflect(-eyeDirection, vec3(0.0, 0.0, 1.0));  // surface space
-  vec3 world = objectToWorld * (mat3(c0, c1, c2) * R);
+  vec3 R = reflectedEye(eyeDirection, vec3(0.0, 0.0, 1.0), variant);  // surface space
+  vec3 world = reflectionWorld(objectToWorld, mat3(c0, c1, c2), R, variant);
   return vec4(vec3(textureCube(envmap, world)), 1.0);
 }
 

@@ -8,15 +8,15 @@ namespace {
 
 using namespace glsl_quad;
 
-vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant&, QuadTextures& t) {
+vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVariant& variant, QuadTextures& t) {
   const samplerCube envmap{&t, kEnvmapUnit};
   const sampler2D normalMap{&t, kNormalMapUnit};
   const mat3 objectToWorld = u.frame->object_to_world;
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
-  vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
-  vec3 R = reflect(-eyeDirection, N);
-  vec3 world = objectToWorld * (mat3(c0, c1, c2) * R);
+  vec3 N = unpackNormal(texture2D(normalMap, normalMapTexCoord), variant);
+  vec3 R = reflectedEye(eyeDirection, N, variant);
+  vec3 world = reflectionWorld(objectToWorld, mat3(c0, c1, c2), R, variant);
   return vec4(vec3(textureCube(envmap, world)), 1.0);
 }
 

@@ -16,14 +16,14 @@ vec4 frag_main(const QuadVaryings& varyings, const DrawUniforms& u, const TwinVa
   const mat3 objectToWorld = u.frame->object_to_world;
   const auto [normalMapTexCoord, lightDirection, halfAngle, eyeDirection, c0, c1, c2] = load_torus_varyings(varyings);
 
-  vec3 N = safeNormalize(2.0 * vec3(texture2D(normalMap, normalMapTexCoord)) - 1.0);
-  vec3 L = safeNormalize(lightDirection);
+  vec3 N = unpackNormal(texture2D(normalMap, normalMapTexCoord), variant);
+  vec3 L = fragmentLight(lightDirection, variant);
   vec3 H = fragmentHalfAngle(lightDirection, halfAngle, eyeDirection, variant);
   real NdotL = dot(N, L);
   real diffuse = max(NdotL, 0.0);
-  real specular = blinn(NdotL, dot(N, H), shininess, t.shaded());
-  vec3 R = reflect(-eyeDirection, N);
-  vec3 world = objectToWorld * (mat3(c0, c1, c2) * R);
+  real specular = blinn(specularGuard(NdotL, variant), dot(N, H), shininess, t.shaded());
+  vec3 R = reflectedEye(eyeDirection, N, variant);
+  vec3 world = reflectionWorld(objectToWorld, mat3(c0, c1, c2), R, variant);
   vec3 reflection = vec3(textureCube(envmap, world));
   return vec4(0.5 * (vec3(LMa) + vec3(LMd) * diffuse) + 0.5 * vec3(LMs) * specular + 0.6 * reflection, 1.0);
 }

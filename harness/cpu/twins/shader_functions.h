@@ -37,6 +37,37 @@ inline real blinn(real NdotL, real NdotH, double shininess, unsigned shaded) {
   return specular;
 }
 
+// The terms a named fault (TwinVariant::fault) replaces, each the
+// reference's expression unless that fault is modelled.
+// The N.L the specular guard tests: without the guard every fragment is lit.
+inline real specularGuard(real NdotL, const TwinVariant& variant) {
+  return variant.fault == TwinFault::no_specular_guard ? broadcast(1.0) : NdotL;
+}
+
+inline vec3 fragmentLight(vec3 lightDirection, const TwinVariant& variant) {
+  return variant.fault == TwinFault::light_unnormalised ? lightDirection : safeNormalize(lightDirection);
+}
+
+// [0,1] texel -> [-1,1] normal; renormalised after filtering.
+inline vec3 unpackNormal(vec4 texel, const TwinVariant& variant) {
+  if (variant.fault == TwinFault::normal_map_not_unpacked) return safeNormalize(vec3(texel));
+  return safeNormalize(2.0 * vec3(texel) - 1.0);
+}
+
+// eyeDirection points from the surface to the eye; reflect() wants the
+// incident direction, from the eye to the surface.
+inline vec3 reflectedEye(vec3 eyeDirection, vec3 N, const TwinVariant& variant) {
+  if (variant.fault == TwinFault::reflection_mirrored) return reflect(eyeDirection, N);
+  if (variant.fault == TwinFault::reflection_along_normal) return N;
+  return reflect(-eyeDirection, N);
+}
+
+// Surface -> object -> world (objectToWorld: the model's rotation).
+inline vec3 reflectionWorld(const mat3& objectToWorld, const mat3& frame, vec3 R, const TwinVariant& variant) {
+  if (variant.fault == TwinFault::no_object_to_world) return frame * R;
+  return objectToWorld * (frame * R);
+}
+
 // The unit half-angle vector in surface space (TwinVariant::half_angle):
 // choice B rebuilds it from the interpolated light and eye directions; the
 // others renormalise the interpolated halfAngle varying.

@@ -12,6 +12,7 @@ const double PI = 3.14159265358979;
 
 // The decal's tiling (TwinVariant: factor signs and order).
 vec2 texcoord(const vec2& parametric, const TwinVariant& variant) {
+  if (variant.fault == TwinFault::decal_1x1) return parametric;
   const double s = variant.s_sign * 6.0 * parametric.x;
   const double t = variant.t_sign * 2.0 * parametric.y;
   return variant.swap_uv ? vec2(t, s) : vec2(s, t);
@@ -45,13 +46,15 @@ void torus_vert(const glm::dvec3& attribute, const DrawUniforms& u, const TwinVa
 
   v.c0 = double(variant.tangent_x_sign) * -T;
   v.c1 = double(variant.tangent_y_sign) * B;
-  v.c2 = N;
+  v.c2 = variant.fault == TwinFault::inward_normals ? -N : N;
   mat3 M = mat3(v.c0, v.c1, v.c2);  // surface -> object
 
   v.normalMapTexCoord = texcoord(parametric, variant);
 
-  vec3 toLight = lightPosition - position;
-  vec3 toEye = eyePosition - position;
+  // The fault surface_point_m_position lights the point M * position.
+  const vec3 lit = variant.fault == TwinFault::surface_point_m_position ? M * position : position;
+  vec3 toLight = lightPosition - lit;
+  vec3 toEye = eyePosition - lit;
   v.lightDirection = toLight * M;  // transpose(M) * v: object -> surface
   v.eyeDirection = toEye * M;
   v.halfAngle = half_vector(toLight, toEye, variant) * M;

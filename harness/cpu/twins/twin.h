@@ -30,6 +30,47 @@ enum class HalfAngleMode {
   unnormalised_average,  // "the average of the light vector and view vector", literally
 };
 
+// A named fault (grade/fault_space.h): one wrong line a student writes,
+// modelled where the twin computes that term so that the grader can tell
+// a known mistake from an unknown one. none is the reference. Faults of the
+// scene's inputs (no ambient, hard-coded radii) are overrides of the Scene
+// there and change no twin.
+enum class TwinFault {
+  none,
+  no_specular_guard,         // blinn() without the N.L > 0 test (or with N.L == 0)
+  light_unnormalised,        // L = lightDirection, not normalised per fragment
+  normal_map_not_unpacked,   // N = normalize(texel), without 2 c - 1
+  reflection_mirrored,       // reflect(eyeDirection, N): the eye vector's sign
+  reflection_along_normal,   // the cube map looked up along N: not view-dependent
+  no_object_to_world,        // the reflection left in object space
+  decal_added_unlit,         // task 6: lighting + decal, not lighting x decal
+  surface_point_m_position,  // torus.vert: toLight and toEye from M * position
+  inward_normals,            // torus.vert: c2 = -N
+  decal_1x1,                 // torus.vert: normalMapTexCoord = parametric
+  no_ambient,                // scene input: the material's ambient 0
+  hard_coded_radii,          // scene input: torusInfo ignored, R = 1.5, r = 0.5
+};
+
+// Its stable name: the rubric's key and part of a variant golden's cache key.
+inline const char* twin_fault_key(TwinFault fault) {
+  switch (fault) {
+    case TwinFault::none: return "none";
+    case TwinFault::no_specular_guard: return "no_specular_guard";
+    case TwinFault::light_unnormalised: return "light_unnormalised";
+    case TwinFault::normal_map_not_unpacked: return "normal_map_not_unpacked";
+    case TwinFault::reflection_mirrored: return "reflection_mirrored";
+    case TwinFault::reflection_along_normal: return "reflection_along_normal";
+    case TwinFault::no_object_to_world: return "no_object_to_world";
+    case TwinFault::decal_added_unlit: return "decal_added_unlit";
+    case TwinFault::surface_point_m_position: return "surface_point_m_position";
+    case TwinFault::inward_normals: return "inward_normals";
+    case TwinFault::decal_1x1: return "decal_1x1";
+    case TwinFault::no_ambient: return "no_ambient";
+    case TwinFault::hard_coded_radii: return "hard_coded_radii";
+  }
+  return "none";
+}
+
 // The points the assignment leaves open (original-harness.md, last section;
 // docs/grading.md, "Accepted variants"). Every field's default is the
 // reference, so a default TwinVariant renders the committed goldens.
@@ -48,6 +89,8 @@ struct TwinVariant {
   // Task 6: which terms the decal colour multiplies (diffuse always).
   bool decal_modulates_ambient = true;
   bool decal_modulates_specular = false;
+  // Not an accepted variant: the fault a variant golden models, if any.
+  TwinFault fault = TwinFault::none;
 
   bool operator==(const TwinVariant&) const = default;
 };

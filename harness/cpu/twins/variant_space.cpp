@@ -124,6 +124,8 @@ std::string variant_name(const TwinVariant& v, int task) {
     if (value == 0) continue;
     name += (name.empty() ? "" : ", ") + axis_value_name(axis, value);
   }
+  // A fault is no accepted variant, but its golden is cached like one.
+  if (v.fault != TwinFault::none) name += (name.empty() ? "fault " : ", fault ") + std::string(twin_fault_key(v.fault));
   return name.empty() ? "reference" : name;
 }
 
