@@ -237,6 +237,22 @@ TEST(GradeVariantSubmission, HalfAngleAsTheUnnormalisedAverage) {
   expect_variants("variant_half_average", {R, R, R, R, h, h, h, R, R, R});
 }
 
+// H = normalize(lightDirection + eyeDirection) per fragment, the
+// interpolated vectors as they come: accepted (docs/grading.md, "Accepted
+// variants"). On the grading scenes its pictures are those of the
+// unnormalised sum per vertex, whose name it gets; nothing is charged.
+TEST(GradeVariantSubmission, HalfAnglePerFragmentFromUnnormalisedVectors) {
+  const Graded& g = graded("variant_half_fragment_unnormalised");
+  ASSERT_TRUE(g.doc.is_object()) << g.output;
+  EXPECT_EQ(g.doc["score"].get<double>(), 100.0) << g.output;
+  const std::string h = "half-angle (L+V)/2 unnormalised";
+  for (int t = 0; t < kTaskCount; ++t) {
+    const std::string variant = task_of(g, t)["variant"].get<std::string>();
+    const bool highlight = t == 4 || t == 5 || t == 6 || t == 9;
+    EXPECT_TRUE(variant == R || (highlight && variant == h)) << "task " << t << ": " << variant;
+  }
+}
+
 TEST(GradeVariantSubmission, Task6SpecularModulatedByTheDecal) {
   expect_variants("variant_specular_decal", {R, R, R, R, R, R, "decal x (ambient+diffuse+specular)", R, R, R});
 }

@@ -1,0 +1,29 @@
+// Task 4: Blinn specular only, unperturbed normal (0,0,1).
+uniform vec4 LMs;
+uniform float shininess;
+
+varying vec3 lightDirection;
+varying vec3 halfAngle;
+varying vec3 eyeDirection;
+
+vec3 safeNormalize(vec3 v)
+{
+  float len2 = dot(v, v);
+  return len2 > 1.0e-30 ? v * inversesqrt(len2) : vec3(0.0);
+}
+
+// pow(NdotH, shininess) where the light reaches the surface, else 0; never
+// pow(0, 0) (Matte white has shininess 0).
+float blinn(float NdotL, float NdotH)
+{
+  return (NdotL > 0.0 && NdotH > 0.0) ? pow(NdotH, shininess) : 0.0;
+}
+
+void main()
+{
+  vec3 L = safeNormalize(lightDirection);
+  // the half angle per fragment: halfway between the light and eye vectors
+  vec3 H = normalize(lightDirection + eyeDirection);
+  float specular = blinn(L.z, H.z);
+  gl_FragColor = vec4(LMs.rgb * specular, 1.0);
+}
