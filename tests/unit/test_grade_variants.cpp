@@ -237,6 +237,22 @@ TEST(GradeVariantSubmission, HalfAngleAsTheUnnormalisedAverage) {
   expect_variants("variant_half_average", {R, R, R, R, h, h, h, R, R, R});
 }
 
+// H = normalize(lightDirection + eyeDirection) per fragment, the
+// interpolated vectors as they come: accepted (docs/grading.md, "Accepted
+// variants"). On the grading scenes its pictures are those of the
+// unnormalised sum per vertex, whose name it gets; nothing is charged.
+TEST(GradeVariantSubmission, HalfAnglePerFragmentFromUnnormalisedVectors) {
+  const Graded& g = graded("variant_half_fragment_unnormalised");
+  ASSERT_TRUE(g.doc.is_object()) << g.output;
+  EXPECT_EQ(g.doc["score"].get<double>(), 100.0) << g.output;
+  const std::string h = "half-angle (L+V)/2 unnormalised";
+  for (int t = 0; t < kTaskCount; ++t) {
+    const std::string variant = task_of(g, t)["variant"].get<std::string>();
+    const bool highlight = t == 4 || t == 5 || t == 6 || t == 9;
+    EXPECT_TRUE(variant == R || (highlight && variant == h)) << "task " << t << ": " << variant;
+  }
+}
+
 TEST(GradeVariantSubmission, Task6SpecularModulatedByTheDecal) {
   expect_variants("variant_specular_decal", {R, R, R, R, R, R, "decal x (ambient+diffuse+specular)", R, R, R});
 }
@@ -254,8 +270,9 @@ TEST(GradeVariantSubmission, BugsAreNotAcceptedAsVariants) {
   const char* part = "partial";
   const char* vert = "torus.vert";
   // torus.vert's fault costs 1 and 6 five points, 3, 8 and 9 two; 07 is
-  // wrong in every scene: 0.
-  expect_grades(g, {P, part, P, part, P, P, F, F, part, part}, 74.0,
+  // wrong in every scene by severity, but the named fault
+  // reflection_mirrored (docs/grading.md, "Named faults"): 8 off.
+  expect_grades(g, {P, part, P, part, P, P, F, F, part, part}, 76.0,
                 {nullptr, vert, nullptr, vert, nullptr, nullptr, vert, "07_reflection.frag", vert, vert});
   for (int t = 0; t < kTaskCount; ++t)
     for (const auto& s : task_of(g, t)["scenes"])
