@@ -8,6 +8,7 @@
 
 #include "compare/compare.h"
 #include "gl/gl_renderer.h"
+#include "gl/unorm8_target.h"
 #include "golden/check_report.h"
 #include "golden/output_dir.h"
 #include "golden/golden_store.h"
@@ -120,10 +121,21 @@ ImageF counted_render(TaskContext& ctx, const Scene& scene) {
 
 std::string loop_reason() { return fmt::format("loop does not end (reached {} iterations)", kLoopIterationCap); }
 
-// PNG scenes render to RGBA8 as `sheen check` does; the float render is
-// only for counting NaN/Inf, which an 8-bit target cannot show, and loops
-// that reach llvmpipe's cap (a sentinel colour). It comes first: a scene
-// whose loops do not end is neither rendered again nor compared.
+// The picture a PNG scene is judged by: what `sheen check`'s RGBA8 target
+// holds. Derived from the float render when that drew the same shaders
+// single-sampled (gl/unorm8_target.h: the same bits, one render fewer);
+// rendered to RGBA8 when the float render had the loop counters or the
+// scene is multisampled (the resolve averages 8-bit samples).
+ImageF judged_render(TaskContext& ctx, const Scene& scene, const std::optional<ImageF>& counted) {
+  if (counted && same_sources(ctx.counted, ctx.shaders) && scene.msaa_samples <= 1)
+    return unorm8_target_colours(*counted);
+  return ctx.renderer.render(scene, ctx.shaders).image;
+}
+
+// A PNG scene also renders to a float target, for counting NaN/Inf, which
+// an 8-bit target cannot show, and loops that reach llvmpipe's cap (a
+// sentinel colour). It comes first: a scene whose loops do not end is not
+// compared.
 SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene) {
   SceneGrade s;
   s.scene = scene.name;
@@ -139,7 +151,7 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.reason = fmt::format("{}: {} pixels", loop_reason(), capped);
     return s;
   }
-  const ImageF render = ctx.renderer.render(scene, ctx.shaders).image;
+  const ImageF render = judged_render(ctx, scene, counted);
   const ImageF* envelope = golden.envelope ? &*golden.envelope : nullptr;
   Judged j{compare_images(*golden.image, render, scene.tolerances, 3, 0, envelope), &*golden.image, envelope};
   s.variant = "reference";
