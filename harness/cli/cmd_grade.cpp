@@ -40,11 +40,15 @@ void add_grade_task_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--strict", in->strict, "No compiler leniency");
   cmd->add_option("--save", in->save_dir, "Folder for the pictures of failing scenes and one passing one");
   cmd->add_option("--variant-cache", in->variant_cache, "Folder of cached variant goldens (default: memory only)");
+  cmd->add_option("--reference-vert", in->reference_vertex_file, "Blame with this reference torus.vert");
+  cmd->add_option("--reference-frag", in->reference_fragment_file, "Blame with this reference fragment shader");
   cmd->add_option("scenes", in->scenes, "The task's grading scenes");
   cmd->callback([in, &exit_code] {
     fail_writes_past_the_file_size_limit();
     few_heap_arenas();  // before any thread: a task's address space stays within its floor
-    std::cout << json_text(task_json(grade_task(*in))) << "\n" << std::flush;
+    const auto print = [](const TaskGrade& grade) { std::cout << json_text(task_json(grade)) << "\n" << std::flush; };
+    in->before_blame = print;
+    print(grade_task(*in));
     exit_code = 0;
   });
 }

@@ -1,6 +1,7 @@
 #include "grade/grade_run.h"
 
 #include <csignal>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
 #include "util/error.h"
+#include "grade/task_blame.h"
 #include "grade/task_score.h"
 
 namespace sheen {
@@ -25,14 +27,23 @@ std::string last_line(const std::string& text) {
   return text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
 }
 
-// `sheen grade-task` of vert + frag; save_dir "" keeps no pictures.
+// What a task child does besides grading vert + frag.
+struct ChildWork {
+  fs::path save_dir;  // "" keeps no pictures
+  bool blame = false;  // blames the task in the child (reference files of o.reference)
+};
+
+// `sheen grade-task` of vert + frag.
 std::vector<std::string> child_argv(const GradeOptions& o, int task, const fs::path& vert, const fs::path& frag,
-                                    const std::vector<fs::path>& scenes, const fs::path& save_dir) {
+                                    const std::vector<fs::path>& scenes, const ChildWork& work) {
   std::vector<std::string> argv{o.self.string(), "grade-task", "--task", std::to_string(task),
                                 "--vert", vert.string(), "--frag", frag.string(),
                                 "--golden", o.roots.golden.string(), "--scenes-root", o.roots.scenes.string(),
                                 "--gpu", o.gpu, "--variant-cache", variant_cache_folder(o).string()};
-  if (!save_dir.empty()) argv.insert(argv.end(), {"--save", save_dir.string()});
+  if (!work.save_dir.empty()) argv.insert(argv.end(), {"--save", work.save_dir.string()});
+  if (work.blame)
+    argv.insert(argv.end(), {"--reference-vert", (o.reference / kVertexFileName).string(), "--reference-frag",
+                             (o.reference / fragment_file_names()[static_cast<std::size_t>(task)]).string()});
   if (o.strict) argv.push_back("--strict");
   for (const auto& s : scenes) argv.push_back(s.string());
   return argv;
@@ -55,8 +66,22 @@ void throw_if_grader_failed(const GradeOptions& opt, int task, const ChildOutcom
     throw Error(ExitCode::no_context, where + "could not start the task child " + opt.self.string());
 }
 
-// What the child left: its JSON result, or why there is none.
+// The task's JSON line the child printed last, if it is one.
+std::optional<TaskGrade> printed_grade(int task, const ChildOutcome& o) {
+  try {
+    TaskGrade g = task_from_json(nlohmann::json::parse(last_line(o.out)));
+    if (g.task == task) return g;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// What the child left: its JSON result, or why there is none. A child
+// stopped during blame (its CPU limit, a crash) printed its grade before
+// blame began: that grade stands, still to be blamed.
 TaskGrade task_from_outcome(int task, const ChildOutcome& o, const ChildLimits& limits) {
+  const std::optional<TaskGrade> printed = printed_grade(task, o);
+  if (printed && needs_blame(*printed) && !printed->blame) return *printed;
   if (o.cpu_exceeded)
     return failed_task(task, TaskStatus::timeout, fmt::format("more than {} s of CPU time: killed", limits.cpu_s));
   if (o.wall_exceeded)
@@ -67,11 +92,7 @@ TaskGrade task_from_outcome(int task, const ChildOutcome& o, const ChildLimits& 
     g.log = o.err;
     return g;
   }
-  try {
-    TaskGrade g = task_from_json(nlohmann::json::parse(last_line(o.out)));
-    if (g.task == task) return g;
-  } catch (const std::exception&) {
-  }
+  if (printed) return *printed;
   TaskGrade g = failed_task(task, TaskStatus::crash,
                             fmt::format("no result (exit code {}): {}", o.exit_code, last_line(o.err)));
   g.log = o.err;
@@ -90,34 +111,24 @@ void fill_unrun_scenes(TaskGrade& grade, const std::vector<fs::path>& scenes) {
 
 // One task graded in a child process, isolated and limited like any other.
 TaskGrade grade_in_child(const GradeOptions& o, int task, const fs::path& vert, const fs::path& frag,
-                         const std::vector<fs::path>& scenes, const fs::path& save_dir) {
-  const ChildOutcome outcome = run_child(child_argv(o, task, vert, frag, scenes, save_dir), o.limits);
+                         const std::vector<fs::path>& scenes, const ChildWork& work) {
+  const ChildOutcome outcome = run_child(child_argv(o, task, vert, frag, scenes, work), o.limits);
   if (outcome.interrupted) throw Interrupted(interrupt_signal());
   throw_if_grader_failed(o, task, outcome);
   return task_from_outcome(task, outcome, o.limits);
 }
 
-BlameRun blame_run(const TaskGrade& g) {
-  return {task_status_name(g.status), scenes_passing(g), g.scenes.size()};
-}
-
-// A and B of docs/grading.md, "Blame"; their pictures are not kept.
-TaskBlame blame_task(const GradeOptions& o, int task, const FileCheck& vert, const FileCheck& frag,
-                     const std::string& frag_name, const std::vector<fs::path>& scenes) {
+// A and B of docs/grading.md, "Blame", each in a child of its own (their
+// pictures are not kept): for a task child that was stopped during its own
+// blame.
+TaskBlame blame_in_children(const GradeOptions& o, int task, const FileCheck& vert, const FileCheck& frag,
+                            const std::string& frag_name, const std::vector<fs::path>& scenes) {
   const TaskGrade a = grade_in_child(o, task, o.reference / kVertexFileName, frag.path, scenes, {});
   const TaskGrade b = grade_in_child(o, task, vert.path, o.reference / frag_name, scenes, {});
-  return {blame_file(a.status == TaskStatus::pass, b.status == TaskStatus::pass, frag_name), blame_run(a),
-          blame_run(b)};
+  return task_blame(a, b, frag_name);
 }
 
 }  // namespace
-
-std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name) {
-  if (a_passes && b_passes) return "both files together";
-  if (a_passes) return kVertexFileName;
-  if (b_passes) return frag_name;
-  return "both";
-}
 
 TaskGrade grade_submission_task(const GradeOptions& o, int task) {
   const std::vector<fs::path> scenes = grading_scenes(o.roots, task);
@@ -130,9 +141,8 @@ TaskGrade grade_submission_task(const GradeOptions& o, int task) {
     grade = failed_task(task, bad.status, bad.reason);
     grade.file = vert.ok ? frag_name : kVertexFileName;
   } else {
-    grade = grade_in_child(o, task, vert.path, frag.path, scenes, grade_images_folder(o));
-    if (grade.status == TaskStatus::partial || grade.status == TaskStatus::fail)
-      grade.blame = blame_task(o, task, vert, frag, frag_name, scenes);
+    grade = grade_in_child(o, task, vert.path, frag.path, scenes, {grade_images_folder(o), true});
+    if (needs_blame(grade) && !grade.blame) grade.blame = blame_in_children(o, task, vert, frag, frag_name, scenes);
   }
   fill_unrun_scenes(grade, scenes);
   score_task(grade, o.rubric);

@@ -9,6 +9,7 @@
 #include "grade/child_process.h"
 #include "grade/grade_report.h"
 #include "grade/score_files.h"
+#include "grade/task_blame.h"
 #include "grade/rubric.h"
 #include "util/source_dir.h"
 
@@ -46,15 +47,12 @@ GradeReport new_grade_report(const GradeOptions& options);
 // so a file sheen did not write survives), so a report never shows stale ones.
 void clear_grade_images(const GradeOptions& options);
 // Task N: its files checked, then graded in a child process (which saves its
-// pictures under grade_images_folder); a partial or failing task is blamed
-// with two more children, then scored under the rubric (grade/task_score.h).
+// pictures under grade_images_folder and blames a partial or failing task;
+// two more children blame it if that child was stopped during blame), then
+// scored under the rubric (grade/task_score.h).
 // Safe to call from several threads. Error(output) when the child could not
 // save its pictures (the grader's failure, never a score).
 TaskGrade grade_submission_task(const GradeOptions& options, int task);
-// The blame rule: A = the student's fragment shader with the reference
-// torus.vert passes, B = the reference fragment shader with the student's
-// torus.vert passes.
-std::string blame_file(bool a_passes, bool b_passes, const std::string& frag_name);
 
 // OUT/grade.json, the HTML report, and --json / --gradescope when given,
 // through `files` (all or none).

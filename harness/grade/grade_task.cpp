@@ -17,7 +17,9 @@
 #include "grade/leniency.h"
 #include "grade/loop_counter.h"
 #include "grade/object_mask.h"
+#include "grade/submission_files.h"
 #include "grade/submitted_source.h"
+#include "grade/task_blame.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
 #include "util/atomic_file.h"
@@ -256,7 +258,28 @@ std::vector<fs::path> grading_scenes(const GoldenRoots& roots, int task) {
   return scenes;
 }
 
-TaskGrade grade_task(const TaskInput& input) {
+namespace {
+
+// What the gradings of one process share: the GL context (made when the
+// first shader is compiled), the assets and the variant goldens in memory.
+class TaskTools {
+ public:
+  explicit TaskTools(const TaskInput& input) : input_(input), variant_cache_(input.variant_cache, assets_) {}
+  GlRenderer& renderer() {
+    if (!renderer_) renderer_.emplace(parse_gpu_selection(input_.gpu), assets_);
+    return *renderer_;
+  }
+  VariantCache& variant_cache() { return variant_cache_; }
+
+ private:
+  const TaskInput& input_;
+  AssetLibrary assets_;
+  VariantCache variant_cache_;
+  std::optional<GlRenderer> renderer_;
+};
+
+// input's two files over its scenes.
+TaskGrade grade_files(const TaskInput& input, TaskTools& tools) {
   TaskGrade grade;
   grade.task = input.task;
   if (input.scenes.empty()) {
@@ -276,11 +299,9 @@ TaskGrade grade_task(const TaskInput& input) {
     source->text = course_compiler_input(source->text);
     if (const auto line = first_nul_line(source->text)) return nul_byte_task(input.task, *source, *line);
   }
-  AssetLibrary assets;
-  GlRenderer renderer(parse_gpu_selection(input.gpu), assets);
+  GlRenderer& renderer = tools.renderer();
   grade.driver = driver_json(renderer.driver());
-  VariantCache cache(input.variant_cache, assets);
-  VariantSearch variants(input.task, cache);
+  VariantSearch variants(input.task, tools.variant_cache());
   TaskContext ctx{input, renderer, original, variants, original};
   if (!choose_variant(ctx, original, grade)) return grade;
   if (!writes_fragment_output(ctx.shaders.fragment.text)) {
@@ -290,6 +311,34 @@ TaskGrade grade_task(const TaskInput& input) {
     return grade;
   }
   judge_scenes(ctx, grade);
+  return grade;
+}
+
+// One of blame's gradings: input with its files replaced, no pictures kept.
+TaskGrade grade_blame_pair(const TaskInput& input, TaskTools& tools, const fs::path& vertex_file,
+                           const fs::path& fragment_file) {
+  TaskInput pair = input;
+  pair.vertex_file = vertex_file;
+  pair.fragment_file = fragment_file;
+  pair.save_dir.clear();
+  return grade_files(pair, tools);
+}
+
+// A and B of docs/grading.md, "Blame", with this process's context.
+TaskBlame blame_in_process(const TaskInput& input, TaskTools& tools) {
+  const TaskGrade a = grade_blame_pair(input, tools, input.reference_vertex_file, input.fragment_file);
+  const TaskGrade b = grade_blame_pair(input, tools, input.vertex_file, input.reference_fragment_file);
+  return task_blame(a, b, fragment_file_names()[static_cast<std::size_t>(input.task)]);
+}
+
+}  // namespace
+
+TaskGrade grade_task(const TaskInput& input) {
+  TaskTools tools(input);
+  TaskGrade grade = grade_files(input, tools);
+  if (input.reference_vertex_file.empty() || !needs_blame(grade)) return grade;
+  if (input.before_blame) input.before_blame(grade);
+  grade.blame = blame_in_process(input, tools);
   return grade;
 }
 

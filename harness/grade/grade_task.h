@@ -3,8 +3,10 @@
 // `sheen grade`) does. Renders torus.vert + the task's fragment shader over
 // the task's grading scenes, each compared with its golden under the scene's
 // tolerances (a failing one then with the task's accepted variants), plus a
-// float render of each for NaN/Inf (docs/grading.md).
+// float render of each for NaN/Inf; a partial or failing task is then
+// blamed in the same process (docs/grading.md).
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,14 @@ struct TaskInput {
   // Where variant goldens are cached (grade/variant_cache.h); "" keeps
   // them in memory only.
   std::filesystem::path variant_cache;
+  // The reference's torus.vert and fragment shader for blame's two gradings
+  // (grade/task_blame.h), made with this process's context and limits; ""
+  // blames nothing.
+  std::filesystem::path reference_vertex_file;
+  std::filesystem::path reference_fragment_file;
+  // Given the task's grade before blame starts, so that a child stopped
+  // during blame (its CPU limit, a crash) has still said it (may be empty).
+  std::function<void(const TaskGrade&)> before_blame;
 };
 
 // Where grade_task saves a scene's pictures (kind "render" or "mask").

@@ -183,6 +183,22 @@ TEST(GradeChild, ASignalIsACrashNamingIt) {
   EXPECT_EQ(doc["tasks"][0]["reason"], "killed by SIGABRT");
 }
 
+// A task child stopped during its own blame (here SIGKILL right after the
+// line it prints before blame) keeps that grade; the parent blames the task
+// with two more children (which here pass, without --reference-vert).
+TEST(GradeChild, AChildStoppedDuringBlameKeepsItsGradeAndIsBlamedInChildren) {
+  const nlohmann::json doc = grade_with_fake_child("blame_stopped", R"(t=$3
+line() { printf '{"task":%s,"status":"%s","score":0,"scenes":[],"leniency":"none","reason":"%s","log":"","file":"","line":null,"driver":null}\n' "$t" "$1" "$2"; }
+case " $* " in *" --reference-vert "*) line fail "graded before blame"; kill -KILL $$ ;; esac
+line pass "a blame grading")");
+  for (const auto& t : doc["tasks"]) {
+    EXPECT_EQ(t["status"], "fail") << t;
+    EXPECT_EQ(t["reason"], "graded before blame") << t;
+    EXPECT_EQ(t.value("/blame/file"_json_pointer, ""), "both files together") << t;
+    EXPECT_EQ(t.value("/blame/with_reference_vert/status"_json_pointer, ""), "pass") << t;
+  }
+}
+
 // ---- whole submissions through the sheen binary ----
 
 TEST(GradeSubmission, ReferenceScores100) {
