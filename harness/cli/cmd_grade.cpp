@@ -1,6 +1,7 @@
 // sheen grade DIR...: grade students' glsl/ folders, each task in a child
-// process (many: --jobs, --csv, --shard; --merge joins shards); sheen grade-task (hidden): the child's work, one JSON result on
-// stdout. docs/grading.md.
+// process (many: --jobs, --csv, --shard; --merge joins shards; --prepare
+// renders the variant goldens first); sheen grade-task (hidden): the child's
+// work, its JSON result on stdout (printed before blame too). docs/grading.md.
 #include <unistd.h>
 
 #include <csignal>
@@ -15,6 +16,7 @@
 #include "grade/grade_task.h"
 #include "grade/interrupt.h"
 #include "grade/rubric.h"
+#include "grade/variant_prepare.h"
 #include "util/error.h"
 #include "util/malloc_policy.h"
 
@@ -59,6 +61,7 @@ struct GradeCommand {
   GradeOptions o;
   std::vector<std::filesystem::path> dirs;
   std::vector<std::filesystem::path> merge;
+  bool prepare = false;
   std::string csv;
   std::string shard;
   int jobs = 1;
@@ -74,7 +77,20 @@ ChildLimits grade_limits(const GradeCommand& c, int jobs) {
   return task_limits(timeout, task_memory_limit(budget, jobs));
 }
 
+// --prepare: the variant goldens into --variant-cache, or ROOT/variant-cache
+// (ROOT = --out, default out/grade), where many submissions look for them.
+int run_grade_prepare(const GradeCommand& c) {
+  if (!c.dirs.empty() || !c.merge.empty())
+    throw sheen::Error(ExitCode::usage, "grade: --prepare takes no submission folders (nor --merge)");
+  const std::filesystem::path root = c.o.out.empty() ? std::string("out/grade") : c.o.out;
+  const std::filesystem::path dir = c.o.variant_cache.empty() ? root / "variant-cache" : c.o.variant_cache;
+  const PreparedVariants p = prepare_variant_goldens(c.o.roots, dir, std::cout);
+  std::cout << p.goldens << " variant goldens in " << dir.string() << " (" << p.renders << " rendered now)\n";
+  return 0;
+}
+
 int run_grade_command(const GradeCommand& c) {
+  if (c.prepare) return run_grade_prepare(c);
   if (!c.merge.empty()) return run_grade_merge(c.merge, c.o.out, c.csv, c.o.json_file, std::cout);
   if (c.dirs.empty()) throw sheen::Error(ExitCode::usage, "grade: give a submission folder (or --merge DIR...)");
   GradeOptions base = c.o;
@@ -127,6 +143,9 @@ void add_grade_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", c->csv, "Many submissions: the CSV (default OUT/grades.csv)");
   cmd->add_option("--jobs", c->jobs, "Task children at once, across submissions")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--shard", c->shard, "Grade only slice i of n (i/n, round-robin by position, 1-based)");
+  cmd->add_flag("--prepare", c->prepare,
+                "Render every accepted variant's golden once into the variant cache (--variant-cache, or "
+                "OUT/variant-cache), for the submissions graded after");
   cmd->add_option("--merge", c->merge, "Join these shard result folders into one CSV and JSON")->expected(1, -1);
   cmd->add_option("--timeout", c->timeout, "CPU seconds a task may use before it is killed (at most 3600)")
       ->type_name("S")

@@ -21,10 +21,25 @@ GoldenPaths cache_paths(const fs::path& dir, const VariantScene& s, const std::s
   return p;
 }
 
-// The keys an entry must match to be reused.
+// The running sheen binary, by size and modification time: a rebuilt binary
+// (its CPU reference perhaps changed without a new twin_version) renders
+// its variant goldens afresh.
+std::string binary_identity() {
+  static const std::string identity = [] {
+    std::error_code ec;
+    const fs::path self = fs::canonical("/proc/self/exe", ec);
+    if (ec) return std::string("unknown");
+    const auto size = fs::file_size(self, ec);
+    const auto time = fs::last_write_time(self, ec).time_since_epoch().count();
+    return ec ? std::string("unknown") : std::to_string(size) + "-" + std::to_string(time);
+  }();
+  return identity;
+}
+
+// Every key of `fresh` holds the same value in `stored`.
 bool same_key(const nlohmann::json& stored, const nlohmann::json& fresh) {
-  for (const char* key : {"scene_hash", "assets_hash", "twin_version", "variant", "width", "height"})
-    if (!stored.contains(key) || stored[key] != fresh[key]) return false;
+  for (const auto& [key, value] : fresh.items())
+    if (!stored.contains(key) || stored[key] != value) return false;
   return true;
 }
 
@@ -36,10 +51,18 @@ bool hash_matches(const nlohmann::json& sidecar, const char* key, const ImageF& 
 
 VariantCache::VariantCache(fs::path dir, AssetLibrary& assets) : dir_(std::move(dir)), assets_(assets) {}
 
-const std::string& VariantCache::scene_assets_hash(const VariantScene& s) {
-  auto it = assets_hashes_.find(s.scene.name);
-  if (it == assets_hashes_.end()) it = assets_hashes_.emplace(s.scene.name, assets_hash(s.scene, assets_)).first;
+const VariantCache::SceneKey& VariantCache::scene_key(const VariantScene& s) {
+  auto it = scene_keys_.find(s.scene.name);
+  if (it == scene_keys_.end())
+    it = scene_keys_.emplace(s.scene.name, SceneKey{file_hash(s.file), assets_hash(s.scene, assets_)}).first;
   return it->second;
+}
+
+nlohmann::json VariantCache::entry_key(const VariantScene& s, const std::string& name) {
+  const SceneKey& k = scene_key(s);
+  return {{"scene_hash", k.scene_hash}, {"assets_hash", k.assets_hash}, {"twin_version", kCpuReferenceVersion},
+          {"sheen_binary", binary_identity()}, {"variant", name}, {"width", s.scene.width},
+          {"height", s.scene.height}};
 }
 
 bool VariantCache::load(const VariantScene& s, const std::string& name, bool need_envelope, Entry& e) {
@@ -48,9 +71,7 @@ bool VariantCache::load(const VariantScene& s, const std::string& name, bool nee
     const StoredGolden g = read_golden(cache_paths(dir_, s, name));
     if (!g.image || !g.sidecar_text) return false;
     const nlohmann::json stored = nlohmann::json::parse(*g.sidecar_text, nullptr, false);
-    nlohmann::json fresh = make_sidecar(cache_paths(dir_, s, name), s.scene, *g.image, scene_assets_hash(s));
-    fresh["variant"] = name;
-    if (stored.is_discarded() || !same_key(stored, fresh) || !hash_matches(stored, "image_hash", *g.image))
+    if (stored.is_discarded() || !same_key(stored, entry_key(s, name)) || !hash_matches(stored, "image_hash", *g.image))
       return false;
     const bool envelope_ok = g.envelope && hash_matches(stored, "envelope_hash", *g.envelope);
     if (need_envelope && !envelope_ok) return false;
@@ -67,8 +88,8 @@ void VariantCache::store(const VariantScene& s, const std::string& name, const E
   if (dir_.empty()) return;
   const GoldenPaths paths = cache_paths(dir_, s, name);
   const ImageF* envelope = e.envelope.empty() ? nullptr : &e.envelope;
-  nlohmann::json sidecar = make_sidecar(paths, s.scene, e.image, scene_assets_hash(s), envelope);
-  sidecar["variant"] = name;
+  nlohmann::json sidecar = make_sidecar(paths, s.scene, e.image, scene_key(s).assets_hash, envelope);
+  sidecar.update(entry_key(s, name));
   write_golden(paths, e.image, sidecar_text(sidecar), envelope);
 }
 

@@ -4,12 +4,17 @@
 // combinations per task would cost about 100 MB in golden/. Each is kept in
 // memory for the process and, when a folder is given, on disk as a golden
 // set (image, envelope, sidecar; golden_store.h), reused while its sidecar's
-// scene_hash, assets_hash, twin_version and variant match and its image and
-// envelope hashes hold:
+// scene_hash, assets_hash, twin_version, sheen_binary (the renderer's size
+// and modification time), variant and size match and its image and envelope
+// hashes hold. Each file is written atomically (renamed into place), so
+// concurrent readers and writers are safe: a reader that sees files of two
+// writers finds a hash that does not hold and renders the entry itself:
 //   DIR/<scene name>/<fnv1a64 of the variant name>.png|.exr, .envelope.png, .json
 #include <filesystem>
 #include <map>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "assets/asset_library.h"
 #include "cpu/twins/twin.h"
@@ -45,14 +50,20 @@ class VariantCache {
     ImageF envelope;  // stored form, empty until asked for
   };
   Entry& entry(const VariantScene& scene, const cpu::TwinVariant& variant);
+  struct SceneKey {
+    std::string scene_hash;   // the scene file's bytes
+    std::string assets_hash;  // its textures and maps
+  };
   bool load(const VariantScene& scene, const std::string& name, bool need_envelope, Entry& e);
   void store(const VariantScene& scene, const std::string& name, const Entry& e);
-  const std::string& scene_assets_hash(const VariantScene& scene);
+  const SceneKey& scene_key(const VariantScene& scene);
+  // What an entry on disk must match to be reused.
+  nlohmann::json entry_key(const VariantScene& scene, const std::string& name);
 
   std::filesystem::path dir_;
   AssetLibrary& assets_;
   std::map<std::string, Entry> entries_;              // scene name + '\n' + variant name
-  std::map<std::string, std::string> assets_hashes_;  // scene name -> assets_hash
+  std::map<std::string, SceneKey> scene_keys_;        // scene name -> its keys
   int renders_ = 0;
   int disk_hits_ = 0;
 };
