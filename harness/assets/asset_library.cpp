@@ -5,6 +5,7 @@
 #include <array>
 #include <vector>
 
+#include "assets/builtin_cube_cache.h"
 #include "assets/course_assets.h"
 #include "assets/mip_chain.h"
 #include "assets/normal_map.h"
@@ -145,8 +146,10 @@ Image8 load_height_map(const Resolved& r) {
   return image.channels == 1 ? image : keep_channels(image, 1);
 }
 
-CubeFaces load_cube_map(const Resolved& r) {
-  if (!r.builtin.empty()) return make_builtin_cube_map(r.builtin);
+CubeFaces load_cube_map(const Resolved& r, const AssetOptions& options) {
+  if (!r.builtin.empty())
+    return options.builtin_cache_dir ? builtin_cube_map_cached(r.builtin, *options.builtin_cache_dir)
+                                     : make_builtin_cube_map(r.builtin);
   CubeFaces faces;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     faces[i] = read_image8(r.files[i], 4);
@@ -189,7 +192,7 @@ const Image8& AssetLibrary::height_map(const std::string& ref, const fs::path& b
 const CubeFaces& AssetLibrary::cube_map(const std::string& ref, const fs::path& base_dir) {
   std::lock_guard lock(mutex_);
   const Resolved r = resolve(AssetKind::cube_map, ref, base_dir, options_);
-  return cached(cubes_, r.key, builds_, 6, [&] { return load_cube_map(r); });
+  return cached(cubes_, r.key, builds_, 6, [&] { return load_cube_map(r, options_); });
 }
 
 const MipChain& AssetLibrary::decal_mips(const std::string& ref, const fs::path& base_dir) {
@@ -217,7 +220,7 @@ const CubeMips& AssetLibrary::cube_mips(const std::string& ref, const fs::path& 
   std::lock_guard lock(mutex_);
   const Resolved r = resolve(AssetKind::cube_map, ref, base_dir, options_);
   return cached(cube_mips_, r.key, builds_, 6, [&] {
-    const CubeFaces& faces = cached(cubes_, r.key, builds_, 6, [&] { return load_cube_map(r); });
+    const CubeFaces& faces = cached(cubes_, r.key, builds_, 6, [&] { return load_cube_map(r, options_); });
     CubeMips mips;
     for (std::size_t i = 0; i < faces.size(); ++i) mips[i] = build_mip_chain(faces[i]);
     return mips;

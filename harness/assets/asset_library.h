@@ -27,6 +27,10 @@ namespace sheen {
 
 struct AssetOptions {
   std::optional<std::filesystem::path> assets_dir;  // --assets DIR
+  // Where built-in cube maps are kept between processes (assets/
+  // builtin_cube_cache.h; `sheen grade` uses its variant cache); none: each
+  // process generates them.
+  std::optional<std::filesystem::path> builtin_cache_dir;
 };
 
 class AssetLibrary {

@@ -264,7 +264,8 @@ namespace {
 // first shader is compiled), the assets and the variant goldens in memory.
 class TaskTools {
  public:
-  explicit TaskTools(const TaskInput& input) : input_(input), variant_cache_(input.variant_cache, assets_) {}
+  explicit TaskTools(const TaskInput& input)
+      : input_(input), assets_(grading_asset_options(input.variant_cache)), variant_cache_(input.variant_cache, assets_) {}
   GlRenderer& renderer() {
     if (!renderer_) renderer_.emplace(parse_gpu_selection(input_.gpu), assets_);
     return *renderer_;

@@ -9,6 +9,7 @@
 #include "golden/golden_hash.h"
 #include "golden/golden_sidecar.h"
 #include "golden/golden_store.h"
+#include "util/binary_identity.h"
 #include "util/error.h"
 
 namespace sheen {
@@ -19,21 +20,6 @@ GoldenPaths cache_paths(const fs::path& dir, const VariantScene& s, const std::s
   GoldenPaths p = golden_files(dir, s.scene.name + "/" + hash_hex(fnv1a64(name)), s.scene.format);
   p.scene_file = s.file;
   return p;
-}
-
-// The running sheen binary, by size and modification time: a rebuilt binary
-// (its CPU reference perhaps changed without a new twin_version) renders
-// its variant goldens afresh.
-std::string binary_identity() {
-  static const std::string identity = [] {
-    std::error_code ec;
-    const fs::path self = fs::canonical("/proc/self/exe", ec);
-    if (ec) return std::string("unknown");
-    const auto size = fs::file_size(self, ec);
-    const auto time = fs::last_write_time(self, ec).time_since_epoch().count();
-    return ec ? std::string("unknown") : std::to_string(size) + "-" + std::to_string(time);
-  }();
-  return identity;
 }
 
 // Every key of `fresh` holds the same value in `stored`.
@@ -49,6 +35,12 @@ bool hash_matches(const nlohmann::json& sidecar, const char* key, const ImageF& 
 
 }  // namespace
 
+AssetOptions grading_asset_options(const fs::path& dir) {
+  AssetOptions options;
+  if (!dir.empty()) options.builtin_cache_dir = dir / "builtin-assets";
+  return options;
+}
+
 VariantCache::VariantCache(fs::path dir, AssetLibrary& assets) : dir_(std::move(dir)), assets_(assets) {}
 
 const VariantCache::SceneKey& VariantCache::scene_key(const VariantScene& s) {
@@ -61,7 +53,7 @@ const VariantCache::SceneKey& VariantCache::scene_key(const VariantScene& s) {
 nlohmann::json VariantCache::entry_key(const VariantScene& s, const std::string& name) {
   const SceneKey& k = scene_key(s);
   return {{"scene_hash", k.scene_hash}, {"assets_hash", k.assets_hash}, {"twin_version", kCpuReferenceVersion},
-          {"sheen_binary", binary_identity()}, {"variant", name}, {"width", s.scene.width},
+          {"sheen_binary", running_binary_identity()}, {"variant", name}, {"width", s.scene.width},
           {"height", s.scene.height}};
 }
 

@@ -30,6 +30,10 @@ struct VariantScene {
   int task = 0;
 };
 
+// The asset options of a grading whose variant cache is `dir`: built-in
+// cube maps kept in DIR/builtin-assets (assets/builtin_cube_cache.h) too.
+AssetOptions grading_asset_options(const std::filesystem::path& dir);
+
 class VariantCache {
  public:
   // dir "": memory only.

@@ -12,7 +12,7 @@ namespace sheen {
 
 PreparedVariants prepare_variant_goldens(const GoldenRoots& roots, const std::filesystem::path& cache_dir,
                                          std::ostream& progress) {
-  AssetLibrary assets;
+  AssetLibrary assets(grading_asset_options(cache_dir));
   VariantCache cache(cache_dir, assets);
   PreparedVariants prepared;
   for (int task = 0; task < kTaskCount; ++task) {

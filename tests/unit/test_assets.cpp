@@ -347,7 +347,9 @@ TEST(AssetsLibrary, CourseFileUnderAssetsWinsOverTheStandIn) {
   const fs::path dir = test_dir();
   write_test_tga(dir / "tga" / "solid_white.tga", flat_rgb(4, 2, 200, 10, 20));
   write_test_tga(dir / "tga" / "bumps_out.tga", flat_rgb(3, 3, 90, 5, 5));
-  AssetLibrary lib(AssetOptions{dir});
+  AssetOptions options;
+  options.assets_dir = dir;
+  AssetLibrary lib(options);
   const Image8& d = lib.decal("Solid white");
   ASSERT_EQ(d.width, 4);
   EXPECT_EQ(d.channels, 4);
