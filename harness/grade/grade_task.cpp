@@ -8,6 +8,7 @@
 
 #include "compare/compare.h"
 #include "gl/gl_renderer.h"
+#include "gl/unorm8_target.h"
 #include "golden/check_report.h"
 #include "golden/output_dir.h"
 #include "golden/golden_store.h"
@@ -17,7 +18,9 @@
 #include "grade/leniency.h"
 #include "grade/loop_counter.h"
 #include "grade/object_mask.h"
+#include "grade/submission_files.h"
 #include "grade/submitted_source.h"
+#include "grade/task_blame.h"
 #include "grade/variant_search.h"
 #include "scene/scene_file.h"
 #include "util/atomic_file.h"
@@ -121,10 +124,21 @@ ImageF counted_render(TaskContext& ctx, const Scene& scene) {
 
 std::string loop_reason() { return fmt::format("loop does not end (reached {} iterations)", kLoopIterationCap); }
 
-// PNG scenes render to RGBA8 as `sheen check` does; the float render is
-// only for counting NaN/Inf, which an 8-bit target cannot show, and loops
-// that reach llvmpipe's cap (a sentinel colour). It comes first: a scene
-// whose loops do not end is neither rendered again nor compared.
+// The picture a PNG scene is judged by: what `sheen check`'s RGBA8 target
+// holds. Derived from the float render when that drew the same shaders
+// single-sampled (gl/unorm8_target.h: the same bits, one render fewer);
+// rendered to RGBA8 when the float render had the loop counters or the
+// scene is multisampled (the resolve averages 8-bit samples).
+ImageF judged_render(TaskContext& ctx, const Scene& scene, const std::optional<ImageF>& counted) {
+  if (counted && same_sources(ctx.counted, ctx.shaders) && scene.msaa_samples <= 1)
+    return unorm8_target_colours(*counted);
+  return ctx.renderer.render(scene, ctx.shaders).image;
+}
+
+// A PNG scene also renders to a float target, for counting NaN/Inf, which
+// an 8-bit target cannot show, and loops that reach llvmpipe's cap (a
+// sentinel colour). It comes first: a scene whose loops do not end is not
+// compared.
 SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scene) {
   SceneGrade s;
   s.scene = scene.name;
@@ -140,7 +154,7 @@ SceneGrade grade_scene(TaskContext& ctx, const fs::path& file, const Scene& scen
     s.reason = fmt::format("{}: {} pixels", loop_reason(), capped);
     return s;
   }
-  const ImageF render = ctx.renderer.render(scene, ctx.shaders).image;
+  const ImageF render = judged_render(ctx, scene, counted);
   const ImageF* envelope = golden.envelope ? &*golden.envelope : nullptr;
   Judged j{compare_images(*golden.image, render, scene.tolerances, 3, 0, envelope), &*golden.image, envelope};
   s.variant = "reference";
@@ -249,7 +263,29 @@ std::vector<fs::path> grading_scenes(const GoldenRoots& roots, int task) {
   return scenes;
 }
 
-TaskGrade grade_task(const TaskInput& input) {
+namespace {
+
+// What the gradings of one process share: the GL context (made when the
+// first shader is compiled), the assets and the variant goldens in memory.
+class TaskTools {
+ public:
+  explicit TaskTools(const TaskInput& input)
+      : input_(input), assets_(grading_asset_options(input.variant_cache)), variant_cache_(input.variant_cache, assets_) {}
+  GlRenderer& renderer() {
+    if (!renderer_) renderer_.emplace(parse_gpu_selection(input_.gpu), assets_);
+    return *renderer_;
+  }
+  VariantCache& variant_cache() { return variant_cache_; }
+
+ private:
+  const TaskInput& input_;
+  AssetLibrary assets_;
+  VariantCache variant_cache_;
+  std::optional<GlRenderer> renderer_;
+};
+
+// input's two files over its scenes.
+TaskGrade grade_files(const TaskInput& input, TaskTools& tools) {
   TaskGrade grade;
   grade.task = input.task;
   if (input.scenes.empty()) {
@@ -269,11 +305,9 @@ TaskGrade grade_task(const TaskInput& input) {
     source->text = course_compiler_input(source->text);
     if (const auto line = first_nul_line(source->text)) return nul_byte_task(input.task, *source, *line);
   }
-  AssetLibrary assets;
-  GlRenderer renderer(parse_gpu_selection(input.gpu), assets);
+  GlRenderer& renderer = tools.renderer();
   grade.driver = driver_json(renderer.driver());
-  VariantCache cache(input.variant_cache, assets);
-  VariantSearch variants(input.task, cache);
+  VariantSearch variants(input.task, tools.variant_cache());
   TaskContext ctx{input, renderer, original, variants, original};
   if (!choose_variant(ctx, original, grade)) return grade;
   if (!writes_fragment_output(ctx.shaders.fragment.text)) {
@@ -283,6 +317,34 @@ TaskGrade grade_task(const TaskInput& input) {
     return grade;
   }
   judge_scenes(ctx, grade);
+  return grade;
+}
+
+// One of blame's gradings: input with its files replaced, no pictures kept.
+TaskGrade grade_blame_pair(const TaskInput& input, TaskTools& tools, const fs::path& vertex_file,
+                           const fs::path& fragment_file) {
+  TaskInput pair = input;
+  pair.vertex_file = vertex_file;
+  pair.fragment_file = fragment_file;
+  pair.save_dir.clear();
+  return grade_files(pair, tools);
+}
+
+// A and B of docs/grading.md, "Blame", with this process's context.
+TaskBlame blame_in_process(const TaskInput& input, TaskTools& tools) {
+  const TaskGrade a = grade_blame_pair(input, tools, input.reference_vertex_file, input.fragment_file);
+  const TaskGrade b = grade_blame_pair(input, tools, input.vertex_file, input.reference_fragment_file);
+  return task_blame(a, b, fragment_file_names()[static_cast<std::size_t>(input.task)]);
+}
+
+}  // namespace
+
+TaskGrade grade_task(const TaskInput& input) {
+  TaskTools tools(input);
+  TaskGrade grade = grade_files(input, tools);
+  if (input.reference_vertex_file.empty() || !needs_blame(grade)) return grade;
+  if (input.before_blame) input.before_blame(grade);
+  grade.blame = blame_in_process(input, tools);
   return grade;
 }
 
