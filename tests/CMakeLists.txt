@@ -13,7 +13,7 @@ add_dependencies(sheen_tests sheen)
 sheen_write_data_marker(${CMAKE_CURRENT_BINARY_DIR})  # sheen_tests finds the data as sheen does
 # Gradings of committed submissions are shared between test processes
 # (unit/grade_test_util.h) within one ctest run: the fixture empties them first.
-add_test(NAME gradings/clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/tmp/gradings)
+add_test(NAME gradings/clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/tmp/gradings ${CMAKE_CURRENT_BINARY_DIR}/tmp/variant-cache)
 set_tests_properties(gradings/clear PROPERTIES FIXTURES_SETUP gradings)
 gtest_discover_tests(sheen_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1" FIXTURES_REQUIRED gradings)

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "assets/procedural.h"
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "image/image_io.h"
 #include "util/binary_identity.h"
 #include "util/error.h"

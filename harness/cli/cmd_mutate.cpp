@@ -11,7 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/render_job.h"
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "mutate/mutant_run.h"
 #include "mutate/mutate_csv.h"
 #include "mutate/mutate_plot.h"

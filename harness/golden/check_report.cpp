@@ -7,7 +7,7 @@
 
 #include "compare/compare_json.h"
 #include "image/image_io.h"
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/json_text.h"

@@ -6,7 +6,7 @@
 #include <iterator>
 
 #include "image/image_io.h"
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 

@@ -14,12 +14,12 @@
 
 #include <fmt/format.h>
 
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "grade/csv_cell.h"
 #include "grade/interrupt.h"
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
-#include "report/grade_junit.h"
+#include "grade/grade_junit.h"
 #include "util/error.h"
 
 namespace sheen {

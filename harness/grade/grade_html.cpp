@@ -130,21 +130,6 @@ std::string task_section(const TaskGrade& t, const HtmlSources& src) {
 
 }  // namespace
 
-std::string html_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string scene_pictures_html(const HtmlSources& src, int task, const std::string& scene) {
   return scene_pictures(src, task, scene, false);

@@ -8,10 +8,10 @@
 // happened (for the headless-browser test).
 #include <filesystem>
 #include <string>
-#include <string_view>
 
 #include "golden/golden_paths.h"
 #include "grade/grade_report.h"
+#include "util/markup_escape.h"  // html_escape, which the report uses throughout
 
 namespace sheen {
 
@@ -19,9 +19,6 @@ struct HtmlSources {
   std::filesystem::path images;  // the children's SCENE.render.png / SCENE.mask.png
   GoldenRoots roots;             // the goldens (expected pictures)
 };
-
-// &, <, >, " and ' as character references (HTML 5, section 13.1.2.6).
-std::string html_escape(std::string_view text);
 
 std::string grade_html(const GradeReport& report, const HtmlSources& sources);
 

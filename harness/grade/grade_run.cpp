@@ -5,15 +5,15 @@
 
 #include <fmt/format.h>
 
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "grade/grade_html.h"
 #include "grade/grade_task.h"
 #include "grade/gradescope.h"
 #include "grade/interrupt.h"
 #include "grade/output_lock.h"
 #include "grade/submission_files.h"
-#include "report/grade_junit.h"
-#include "report/summary_md.h"
+#include "grade/grade_junit.h"
+#include "grade/summary_md.h"
 #include "util/error.h"
 #include "grade/task_blame.h"
 #include "grade/task_score.h"

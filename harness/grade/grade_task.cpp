@@ -10,7 +10,7 @@
 #include "gl/gl_renderer.h"
 #include "gl/unorm8_target.h"
 #include "golden/check_report.h"
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "golden/golden_store.h"
 #include "image/image_io.h"
 #include "grade/compiler_log.h"

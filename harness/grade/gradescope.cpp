@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "grade/plain_text.h"
+#include "util/plain_text.h"
 #include "grade/submission_files.h"
 #include "grade/task_score.h"
 

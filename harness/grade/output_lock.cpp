@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "util/error.h"
 
 namespace sheen {

@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include "grade/grade_html.h"
-#include "grade/plain_text.h"
 #include "util/atomic_file.h"
 #include "util/json_text.h"
+#include "util/markup_escape.h"
+#include "util/plain_text.h"
 
 namespace sheen {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "compare/compare_json.h"
 #include "golden/check_report.h"
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 #include "image/image_io.h"
 
 namespace sheen {

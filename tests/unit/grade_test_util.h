@@ -91,9 +91,15 @@ inline const Graded& graded(const std::string& name, const std::string& args = "
   if (!fs::exists(work / "exit_code.txt")) {
     fs::remove_all(work / "out");
     fs::remove(work / "result.json");
+    // Committed submissions share one variant cache (variant goldens, fault
+    // goldens, built-in cube maps: grade/variant_cache.h, safe for concurrent
+    // gradings), as a course's batch does; a grade does not depend on it.
+    const std::string shared_cache = shared && args.find("--variant-cache") == std::string::npos
+                                  ? " --variant-cache " + (fs::path(SHEEN_TEST_TMP) / "variant-cache").string()
+                                  : "";
     const std::string line = std::string(SHEEN_BINARY) + " grade " + dir.string() + " --out " +
                              (work / "out").string() + " --json " + (work / "result.json").string() + " " + args +
-                             " >" + (work / "log.txt").string() + " 2>&1";
+                             shared_cache + " >" + (work / "log.txt").string() + " 2>&1";
     const int status = std::system(line.c_str());
     std::ofstream(work / "exit_code.txt") << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   }

@@ -15,7 +15,7 @@
 #include "grade/grade_task.h"
 #include "grade/gradescope.h"
 #include "grade/output_lock.h"
-#include "grade/plain_text.h"
+#include "util/plain_text.h"
 #include "scene/scene_file.h"
 #include "util/atomic_file.h"
 #include "util/error.h"

@@ -1,4 +1,4 @@
-#include "report/grade_junit.h"
+#include "grade/grade_junit.h"
 
 #include <fmt/format.h>
 

@@ -1,9 +1,9 @@
-#include "report/summary_md.h"
+#include "grade/summary_md.h"
 
 #include <fmt/format.h>
 
 #include "grade/grade_html.h"
-#include "grade/plain_text.h"
+#include "util/plain_text.h"
 #include "grade/submission_files.h"
 
 namespace sheen {

@@ -1,4 +1,4 @@
-#include "grade/plain_text.h"
+#include "util/plain_text.h"
 
 namespace sheen {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// Folders for golden and check outputs.
+// Output folders (goldens, check and grade outputs, caches).
 #include <filesystem>
 
 namespace sheen {

@@ -1,4 +1,4 @@
-#include "golden/output_dir.h"
+#include "util/output_dir.h"
 
 #include "util/error.h"
 
