@@ -30,11 +30,7 @@ struct CheckOptions {
   bool allow_warn = false;   // WARN passes (exit 0); by default it fails the run
 };
 
-// A regression harness must not let a visible change through: WARN fails
-// the run unless --allow-warn (docs/golden.md, "sheen check").
-bool scene_passes(const CheckOptions& o, Verdict verdict) {
-  return verdict == Verdict::pass || (o.allow_warn && verdict == Verdict::warn);
-}
+bool scene_passes(const CheckOptions& o, Verdict verdict) { return check_passes(verdict, o.allow_warn); }
 
 struct CheckContext {
   const CheckOptions& options;

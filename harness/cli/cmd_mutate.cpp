@@ -33,6 +33,7 @@ struct MutateCommandOptions {
   std::string glsl_dir = data_path("glsl").string();
   GoldenRoots roots;
   bool no_envelope = false;
+  bool allow_warn = false;
   std::string gnuplot = "gnuplot";
 };
 
@@ -58,6 +59,7 @@ std::string command_line(const MutateCommandOptions& o) {
   if (o.sample > 1) c += fmt::format(" --sample {}", o.sample);
   if (o.gpu != "surfaceless") c += " --gpu " + o.gpu;
   if (o.no_envelope) c += " --no-envelope";
+  if (o.allow_warn) c += " --allow-warn";
   return c + fmt::format(" --jobs {}", o.jobs);
 }
 
@@ -71,6 +73,7 @@ int run_mutate(const MutateCommandOptions& c, std::ostream& out) {
   o.glsl_dir = c.glsl_dir;
   o.roots = c.roots;
   o.ignore_envelope = c.no_envelope;
+  o.allow_warn = c.allow_warn;
   check_task_names(o);
   const fs::path dir = c.out;
   make_output_dir(dir);
@@ -90,7 +93,7 @@ int run_mutate(const MutateCommandOptions& c, std::ostream& out) {
 void add_mutate_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<MutateCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "mutate", "Mutation benchmark: how many visible shader changes `sheen check` FAILs (docs/sensitivity.md)");
+      "mutate", "Mutation benchmark: how many visible shader changes fail `sheen check` (docs/sensitivity.md)");
   cmd->add_option("--tasks", o->tasks, "Targets to mutate: 02, 02_diffuse, torus.vert (default: all)");
   cmd->add_option("--operators", o->operators, "Operators: constant_scale, operator_swap, term_drop, call_removal, "
                                                "swizzle_permute, comparison_flip, sign_flip (default: all)");
@@ -104,6 +107,7 @@ void add_mutate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--golden", o->roots.golden, "Golden folder")->capture_default_str();
   cmd->add_option("--scenes-root", o->roots.scenes, "Scenes folder that golden/ mirrors")->capture_default_str();
   cmd->add_flag("--no-envelope", o->no_envelope, "Judge without the goldens' tolerance envelopes (as check)");
+  cmd->add_flag("--allow-warn", o->allow_warn, "A WARN does not fail check (as check --allow-warn): kills count FAILs only");
   cmd->add_option("--gnuplot", o->gnuplot, "gnuplot program for the plot")->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = run_mutate(*o, std::cout); });
 }

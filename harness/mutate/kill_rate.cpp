@@ -48,7 +48,7 @@ KillRate kill_rate(const std::string& group, const std::vector<const MutantOutco
     if (!m->visible()) continue;
     ++r.visible;
     r.visible_killed += m->killed();
-    fail_fractions.push_back(ratio(m->scenes_with(Verdict::fail), static_cast<int>(m->scenes.size())));
+    fail_fractions.push_back(ratio(m->scenes_failing_check(), static_cast<int>(m->scenes.size())));
   }
   r.median_fail_fraction = median(fail_fractions);
   return r;

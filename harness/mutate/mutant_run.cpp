@@ -28,6 +28,10 @@ bool MutantOutcome::visible() const {
   return std::any_of(scenes.begin(), scenes.end(), [](const SceneOutcome& s) { return s.effect.is_visible(); });
 }
 
+int MutantOutcome::scenes_failing_check() const {
+  return static_cast<int>(std::count_if(scenes.begin(), scenes.end(), [](const SceneOutcome& s) { return s.fails_check; }));
+}
+
 int MutantOutcome::scenes_with(Verdict verdict) const {
   return static_cast<int>(
       std::count_if(scenes.begin(), scenes.end(), [&](const SceneOutcome& s) { return s.verdict == verdict; }));
@@ -124,6 +128,7 @@ SceneOutcome judge_scene(GlRenderer& renderer, const JudgedScene& s, const Shade
       out.max_error = r.max_error;
       out.pixels_failing = r.pixels_failing;
     }
+    out.fails_check = !check_passes(out.verdict, o.allow_warn);
     if (picture) *picture = std::move(image);
   } catch (const Error& e) {
     if (e.code() == ExitCode::no_context) throw;

@@ -30,11 +30,13 @@ struct MutateOptions {
   GoldenRoots roots;
   AssetOptions assets;
   bool ignore_envelope = false;               // as check --no-envelope
+  bool allow_warn = false;                    // as check --allow-warn: a WARN does not fail check
 };
 
 struct SceneOutcome {
   std::string scene;  // "suite/02_diffuse_red_light"
   Verdict verdict = Verdict::fail;
+  bool fails_check = true;  // the verdict fails `sheen check` (golden/check_compare.h check_passes)
   std::string status;  // why there was no comparison (GL error, no golden); "" otherwise
   PictureEffect effect;
   double max_error = 0.0;           // check's tier-1 maximum against the golden
@@ -54,7 +56,8 @@ struct MutantOutcome {
   bool equivalent() const;  // compiles and no pixel changes in any scene
   bool visible() const;     // some scene's effect is_visible()
   int scenes_with(Verdict verdict) const;
-  bool killed() const { return scenes_with(Verdict::fail) > 0; }
+  int scenes_failing_check() const;
+  bool killed() const { return scenes_failing_check() > 0; }  // `sheen check` would exit 1
   double max_effect() const;
 };
 

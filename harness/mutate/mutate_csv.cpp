@@ -37,7 +37,7 @@ std::string summary_line(const MutantOutcome& m) {
   return fmt::format("{},{},{},{},{},{},{},{:.1f},{:.6f},{},{},{:.3f},{}\n", mutant_columns(m),
                      yes_no(m.equivalent()), yes_no(m.visible()), scenes, fails, m.scenes_with(Verdict::warn),
                      yes_no(m.killed()), m.max_effect() * 255.0, mean, visible, changed,
-                     scenes > 0 ? static_cast<double>(fails) / scenes : 0.0, csv_cell(m.compile_error));
+                     scenes > 0 ? static_cast<double>(m.scenes_failing_check()) / scenes : 0.0, csv_cell(m.compile_error));
 }
 
 std::string rate_line(const std::string& kind, const KillRate& r) {

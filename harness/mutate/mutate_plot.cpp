@@ -16,12 +16,12 @@ namespace {
 std::string block_name(std::size_t index) { return fmt::format("$operator{}", index); }
 
 // x: the largest effect in 1/255 (at least 0.5, so log scale keeps it);
-// y: the FAILed fraction of the target's scenes.
+// y: the fraction of the target's scenes that fail `sheen check`.
 std::string points_of(const std::vector<MutantOutcome>& mutants, MutationOperator op) {
   std::string points;
   for (const MutantOutcome& m : mutants) {
     if (m.mutation.op != op || !m.compiles || m.equivalent() || m.scenes.empty()) continue;
-    const double fraction = static_cast<double>(m.scenes_with(Verdict::fail)) / static_cast<double>(m.scenes.size());
+    const double fraction = static_cast<double>(m.scenes_failing_check()) / static_cast<double>(m.scenes.size());
     points += fmt::format("{:.1f},{:.4f}\n", std::max(0.5, m.max_effect() * 255.0), fraction);
   }
   return points;

@@ -24,7 +24,7 @@ std::string rate_row(const KillRate& r) {
 
 std::string rate_table(const std::string& title, const std::vector<KillRate>& rates, const KillRate& all) {
   std::string s = fmt::format("#### Per {}\n\n| {} | mutants | not compiling | equivalent | killed / non-equivalent "
-                              "| killed / visible | median FAIL fraction (visible) |\n|---|---|---|---|---|---|---|\n",
+                              "| killed / visible | median fraction of scenes failing check (visible) |\n|---|---|---|---|---|---|---|\n",
                               title, title);
   for (const KillRate& r : rates) s += rate_row(r);
   return s + rate_row(all) + "\n";
@@ -35,9 +35,9 @@ std::string goal_table(const KillRate& all) {
   const bool spread_met = all.visible > 0 && all.median_fail_fraction >= kGoalMedianFailFraction;
   return fmt::format(
       "#### Goal (issue 17, point 4)\n\n| measure | measured | goal | met |\n|---|---|---|---|\n"
-      "| visible non-equivalent mutants (max >= 8/255 on >= 100 pixels of a scene) that FAIL at least one scene "
+      "| visible non-equivalent mutants (max >= 8/255 on >= 100 pixels of a scene) that fail check in at least one scene "
       "| {} | >= {:.0f}% | {} |\n"
-      "| median fraction of its task's scenes a visible mutant FAILs | {:.2f} | >= {:.2f} | {} |\n\n",
+      "| median fraction of its task's scenes in which a visible mutant fails check | {:.2f} | >= {:.2f} | {} |\n\n",
       percent(all.visible_killed, all.visible), 100.0 * kGoalVisibleKillRate, kill_met ? "yes" : "no",
       all.median_fail_fraction, kGoalMedianFailFraction, spread_met ? "yes" : "no");
 }
@@ -55,7 +55,7 @@ std::string survivors_table(const std::vector<MutantOutcome>& mutants) {
   std::stable_sort(survivors.begin(), survivors.end(), [](const MutantOutcome* a, const MutantOutcome* b) {
     return most_visible_pixels(*a) > most_visible_pixels(*b);
   });
-  std::string s = fmt::format("#### Visible mutants that no scene FAILs ({}; the {} most visible)\n\n", survivors.size(),
+  std::string s = fmt::format("#### Visible mutants that pass check in every scene ({}; the {} most visible)\n\n", survivors.size(),
                               std::min(survivors.size(), kListedSurvivors));
   if (survivors.empty()) return s + "None.\n\n";
   s += "| mutant | operator | line | mutation | largest change (1/255) | visible pixels | PASS / WARN |\n"
