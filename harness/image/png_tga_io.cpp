@@ -54,6 +54,15 @@ void write_encoded(const std::filesystem::path& file, const Image8& image, Encod
   image_detail::write_bytes_atomic(file, bytes);
 }
 
+bool is_png_jpeg_or_tga(const unsigned char* data, std::size_t size) {
+  static constexpr unsigned char kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static constexpr unsigned char kJpeg[] = {0xFF, 0xD8, 0xFF};  // SOI, then a marker (ITU T.81 B.1.1.2)
+  const auto starts_with = [&](const unsigned char* magic, std::size_t n) {
+    return size >= n && std::memcmp(data, magic, n) == 0;
+  };
+  return starts_with(kPng, sizeof kPng) || starts_with(kJpeg, sizeof kJpeg) || image_detail::could_be_tga(data, size);
+}
+
 }  // namespace
 
 Image8 read_image8(const std::filesystem::path& file, int channels) {
@@ -67,6 +76,12 @@ Image8 read_image8(const std::filesystem::path& file, int channels) {
   int w = 0;
   int h = 0;
   int file_channels = 0;
+  // Only the formats sheen reads go to stb_image, which would also sniff BMP,
+  // GIF, PSD, PIC, HDR and PNM: their decoders are not what sheen's input
+  // limits were written for (stb's PNM header parser overflows an int on a
+  // long run of digits: fuzz/image, regress_pnm_header_digits).
+  if (!is_png_jpeg_or_tga(data_in, bytes.size()))
+    image_detail::throw_read_error(file, "not a PNG, JPEG or TGA file (the formats sheen reads)");
   // The header alone first: the size is checked before stb allocates pixels.
   if (stbi_info_from_memory(data_in, size, &w, &h, &file_channels) == 0)
     image_detail::throw_read_error(file, stb_reason());

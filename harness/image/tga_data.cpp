@@ -36,6 +36,10 @@ std::optional<std::size_t> rle_bytes(const unsigned char* data, std::size_t size
 
 }  // namespace
 
+bool could_be_tga(const unsigned char* data, std::size_t size) {
+  return size >= kHeaderBytes && data[1] <= 1 && is_tga_type(data[2]);
+}
+
 std::optional<std::string> tga_data_missing(const unsigned char* data, std::size_t size) {
   if (size < kHeaderBytes) return std::nullopt;  // stb refuses it itself
   const unsigned map_type = data[1], type = data[2];

@@ -18,4 +18,10 @@ namespace sheen::image_detail {
 // run-length packets without decoding them: linear in the file's size.
 std::optional<std::string> tga_data_missing(const unsigned char* data, std::size_t size);
 
+// Whether the bytes can be a TGA file: an 18-byte header whose colour-map
+// type (0 or 1) and image type (1, 2, 3, 9, 10, 11) are the specification's.
+// TGA has no signature; this is what tells it from the other formats
+// stb_image would sniff (docs/images.md, "Formats").
+bool could_be_tga(const unsigned char* data, std::size_t size);
+
 }  // namespace sheen::image_detail
