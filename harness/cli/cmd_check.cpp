@@ -30,8 +30,6 @@ struct CheckOptions {
   bool allow_warn = false;   // WARN passes (exit 0); by default it fails the run
 };
 
-bool scene_passes(const CheckOptions& o, Verdict verdict) { return check_passes(verdict, o.allow_warn); }
-
 struct CheckContext {
   const CheckOptions& options;
   GlRenderer& renderer;
@@ -103,7 +101,7 @@ void print_outcome(const CheckOptions& o, const std::vector<SceneCheck>& checks,
   std::size_t warned = 0, failures = 0;
   for (const auto& c : checks) {
     if (c.verdict != Verdict::pass) out << fmt::format("  {}: {}\n", c.relative, check_detail(c));
-    if (!scene_passes(o, c.verdict) && (c.metrics || c.missing_golden)) failed.push_back(c);
+    if (!check_passes(c.verdict, o.allow_warn) && (c.metrics || c.missing_golden)) failed.push_back(c);
     if (c.verdict == Verdict::fail) ++failures;
     if (c.verdict == Verdict::warn) ++warned;
   }
@@ -132,7 +130,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
     results.push_back(scene_check_json(checks.back()));
   }
   bool passed = true;
-  for (const auto& c : checks) passed = passed && scene_passes(o, c.verdict);
+  for (const auto& c : checks) passed = passed && check_passes(c.verdict, o.allow_warn);
   write_json_file(fs::path(o.out) / "results.json", {{"driver", driver}, {"passed", passed}, {"scenes", results}});
   if (!o.junit.empty()) write_junit_file(o.junit, "sheen check", {check_junit_suite(checks, o.out, !o.allow_warn)});
   print_outcome(o, checks, out);

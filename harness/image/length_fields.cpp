@@ -6,12 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "image/png_layout.h"
+
 namespace sheen::image_detail {
 namespace {
-
-std::uint32_t big_endian32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
-}
 
 std::int32_t little_endian32(const unsigned char* p) {
   const std::uint32_t u =
@@ -70,8 +68,7 @@ std::optional<std::int64_t> exr_value_bytes(const std::string& type, std::int32_
 }  // namespace
 
 std::optional<std::string> png_chunk_overrun(const unsigned char* data, std::size_t size) {
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return std::nullopt;
+  if (!has_png_signature(data, size)) return std::nullopt;
   std::size_t pos = 8;
   while (pos + 8 <= size) {  // length and type
     const std::uint64_t length = big_endian32(data + pos);

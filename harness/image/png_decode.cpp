@@ -9,12 +9,10 @@
 
 #include <libdeflate.h>
 
+#include "image/png_layout.h"
+
 namespace sheen::image_detail {
 namespace {
-
-std::uint32_t big_endian32(const unsigned char* p) {
-  return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 | p[3];
-}
 
 struct Header {
   int width = 0, height = 0, channels = 0;
@@ -41,8 +39,7 @@ struct Chunks {
 };
 
 std::optional<Chunks> read_chunks(const unsigned char* data, std::size_t size) {
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (size < 8 + 25 || std::memcmp(data, kSignature, 8) != 0) return std::nullopt;
+  if (size < 8 + 25 || !has_png_signature(data, size)) return std::nullopt;
   if (big_endian32(data + 8) != 13 || std::memcmp(data + 12, "IHDR", 4) != 0) return std::nullopt;
   const auto header = common_header(data + 16);
   if (!header) return std::nullopt;

@@ -16,6 +16,7 @@
 #include "image/image_io_detail.h"
 #include "image/length_fields.h"
 #include "image/png_decode.h"
+#include "image/png_layout.h"
 #include "image/tga_data.h"
 #include "util/input_limits.h"
 
@@ -55,12 +56,12 @@ void write_encoded(const std::filesystem::path& file, const Image8& image, Encod
 }
 
 bool is_png_jpeg_or_tga(const unsigned char* data, std::size_t size) {
-  static constexpr unsigned char kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static constexpr unsigned char kJpeg[] = {0xFF, 0xD8, 0xFF};  // SOI, then a marker (ITU T.81 B.1.1.2)
   const auto starts_with = [&](const unsigned char* magic, std::size_t n) {
     return size >= n && std::memcmp(data, magic, n) == 0;
   };
-  return starts_with(kPng, sizeof kPng) || starts_with(kJpeg, sizeof kJpeg) || image_detail::could_be_tga(data, size);
+  return image_detail::has_png_signature(data, size) || starts_with(kJpeg, sizeof kJpeg) ||
+         image_detail::could_be_tga(data, size);
 }
 
 }  // namespace
