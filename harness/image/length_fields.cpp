@@ -1,5 +1,6 @@
 #include "image/length_fields.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -66,6 +67,35 @@ std::optional<std::int64_t> exr_value_bytes(const std::string& type, std::int32_
 }
 
 }  // namespace
+
+std::optional<std::string> jpeg_huffman_overrun(const unsigned char* data, std::size_t size) {
+  if (size < 2 || data[0] != 0xFF || data[1] != 0xD8) return std::nullopt;
+  // Marker segments (B.1.1.2): 0xFF, the marker, a 2-byte big-endian length
+  // that counts itself; the tables come before the first scan (SOS, 0xDA).
+  for (std::size_t pos = 2; pos + 4 <= size && data[pos] == 0xFF;) {
+    const unsigned marker = data[pos + 1];
+    if (marker == 0xDA || marker == 0xD9) break;
+    if (marker == 0xFF) {  // fill byte
+      ++pos;
+      continue;
+    }
+    const std::size_t length = (std::size_t{data[pos + 2]} << 8) | data[pos + 3];
+    const std::size_t end = std::min(size, pos + 2 + length);
+    if (marker == 0xC4) {
+      // Tables: class and id, 16 code counts, then that many values.
+      for (std::size_t t = pos + 4; t < end;) {
+        if (t + 17 > end) return fmt::format("truncated Huffman table at byte {}", t);
+        std::size_t codes = 0;
+        for (int i = 1; i <= 16; ++i) codes += data[t + i];
+        if (codes > 256 || t + 17 + codes > end)
+          return fmt::format("bad Huffman table at byte {}: {} codes", t, codes);
+        t += 17 + codes;
+      }
+    }
+    pos += 2 + length;
+  }
+  return std::nullopt;
+}
 
 std::optional<std::string> png_chunk_overrun(const unsigned char* data, std::size_t size) {
   if (!has_png_signature(data, size)) return std::nullopt;

@@ -19,6 +19,15 @@ namespace sheen::image_detail {
 // not a PNG.
 std::optional<std::string> png_chunk_overrun(const unsigned char* data, std::size_t size);
 
+// For a file with JPEG's SOI marker: the first Huffman table (a DHT segment,
+// ITU T.81 B.2.4.2) that declares more than 256 codes or more values than its
+// segment holds, e.g. "bad Huffman table at byte 4: 257 codes", or whose 17
+// bytes of class and counts do not fit; nullopt if
+// every table before the scan fits, or the file is not a JPEG. stb_image
+// writes one byte per declared code into a 257-byte table without checking
+// (found by tests/fuzz/fuzz_image).
+std::optional<std::string> jpeg_huffman_overrun(const unsigned char* data, std::size_t size);
+
 // For a file with OpenEXR's magic number: the first header attribute whose
 // size field is negative or runs past the end of the file (every header of a
 // multi-part file); nullopt if all fit, or the file is not OpenEXR.

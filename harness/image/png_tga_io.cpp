@@ -83,6 +83,9 @@ Image8 read_image8(const std::filesystem::path& file, int channels) {
   // long run of digits: fuzz/image, regress_pnm_header_digits).
   if (!is_png_jpeg_or_tga(data_in, bytes.size()))
     image_detail::throw_read_error(file, "not a PNG, JPEG or TGA file (the formats sheen reads)");
+  // stb_image builds a JPEG's Huffman tables while it reads the header.
+  if (auto overrun = image_detail::jpeg_huffman_overrun(data_in, bytes.size()))
+    image_detail::throw_read_error(file, *overrun);
   // The header alone first: the size is checked before stb allocates pixels.
   if (stbi_info_from_memory(data_in, size, &w, &h, &file_channels) == 0)
     image_detail::throw_read_error(file, stb_reason());
